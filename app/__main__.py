@@ -1,0 +1,40 @@
+"""`python -m app`: the GUI, or a subcommand (sim, ports, params, kin)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from app import __version__
+from app.device import cli as device_cli
+from app.robot import cli as robot_cli
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="python -m app", description="RobotAnno Studio")
+    parser.add_argument("--version", action="version", version=f"RobotAnno Studio {__version__}")
+    parser.add_argument(
+        "--connect",
+        metavar="URL",
+        help="connect at start: a port (COM3, /dev/ttyUSB0), socket://host:port, or sim:// "
+        "for the built-in simulated controller",
+    )
+    parser.add_argument("--lang", choices=("en", "zh"), help="language of the window (default: the system's)")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    device_cli.register(sub)
+    robot_cli.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.command is None:
+        from app.ui.application import run_gui
+
+        return run_gui(connect=args.connect, lang=args.lang)
+    return int(args.run(args) or 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Talking to a controller: protocol, link, session, and the simulated controller. No Qt."""

@@ -1,0 +1,1 @@
+"""A RobotAnno controller in software, reachable exactly like hardware (sim://, TCP, pty). No Qt."""

@@ -1,0 +1,1 @@
+"""The program editor: highlighter, code view, problems, completion (Qt)."""

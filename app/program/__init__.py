@@ -1,0 +1,1 @@
+"""The controller's program language: lexer, parser, checker, interpreter. No Qt."""

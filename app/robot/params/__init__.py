@@ -1,0 +1,1 @@
+"""Parameter.ini: the lossless document, its typed values, and its validation."""

@@ -1,0 +1,1 @@
+"""Reusable views: mode buttons, jog pad, arm view, pulse plot (Qt)."""
