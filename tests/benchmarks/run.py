@@ -47,7 +47,8 @@ def main(argv: list[str] | None = None) -> int:
         value = float(bench.measure())
         ok = harness.meets(value, bench.target)
         results[bench.name] = {"value": value, "unit": bench.unit, "target": bench.target}
-        rows.append((bench.name, f"{value:.4g}", bench.unit, bench.target, {True: "ok", False: "MISSED", None: ""}[ok]))
+        verdict = {True: "ok", False: "MISSED", None: ""}[ok]
+        rows.append((bench.name, f"{value:.4g}", bench.unit, bench.target, verdict))
 
     header = ("name", "value", "unit", "target", "")
     widths = [max(len(str(r[i])) for r in [header, *rows]) for i in range(len(header))]

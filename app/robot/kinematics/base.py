@@ -1,4 +1,4 @@
-"""What every kinematics backend offers: poses in mm and degrees, forward and inverse kinematics, jog steps."""
+"""What every kinematics backend offers: poses in mm and degrees, forward and inverse kinematics."""
 
 from __future__ import annotations
 

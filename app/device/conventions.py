@@ -1,0 +1,90 @@
+"""Every point the vendor leaves open, settled in one place (protocol.md **[convention]**).
+
+The simulated controller produces exactly these; the host side parses them. Real hardware may differ:
+adapting the application to such a controller starts here.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+# --- link ---------------------------------------------------------------------------------------
+BAUD_RATE = 115_200
+LINE_RATE_BYTES_PER_S = 11_520  # 10 bits a byte on the wire
+WIRE_ENCODING_DEFAULT = "gbk"
+WIRE_ENCODINGS = ("gbk", "utf-8")
+EOL = b"\r\n"
+
+# --- modes --------------------------------------------------------------------------------------
+POLL_HZ_DEFAULT = 4.0
+UNANSWERED_POLLS_LIMIT = 3  # then the controller is reported not responding
+MODE_CONFIRM_TIMEOUT_S = 1.5  # a mode change not shown by 0x05 within this is reported failed
+RESET_TARGET_DEG = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)  # reset drives every joint to 0°
+
+# --- debug-mode replies -------------------------------------------------------------------------
+TEACH_DECIMALS = 3
+OK_TEXT = "OK"
+ERR_PREFIX = "ERR "
+ALM_PREFIX = "ALM "
+ERR_HEADER = "header"
+ERR_TIMEOUT = "timeout"
+ERR_SERVO_OFF = "SERVO OFF"
+COPYRIGHT_TEXT = "ROBOTANNO 180521"
+SOFT_LIMIT_TOLERANCE_DEG = 0.5
+CARTESIAN_JOG_MM_S = 100.0  # at VP 100 %
+CARTESIAN_JOG_DEG_S = 45.0  # at VP 100 %
+
+# --- files --------------------------------------------------------------------------------------
+FILE_TIMEOUT_S = 2.0  # a header or body that stops arriving this long is dropped with ERR timeout
+RUN_SLOTS = range(0, 121)  # T_0 … T_120
+
+
+def _num(value: float) -> str:
+    text = f"{value:.{TEACH_DECIMALS}f}"
+    return "0.000" if text == "-0.000" else text
+
+
+def format_teach_joint(joints_deg: Sequence[float]) -> str:
+    """`G00 J1=0.000 J2=0.000 J3=-90.000 J4=0.000 J5=-90.000 J6=0.000`"""
+    return "G00 " + " ".join(f"J{i}={_num(v)}" for i, v in enumerate(joints_deg, start=1))
+
+
+def format_teach_cartesian(x: float, y: float, z: float, a: float, b: float, c: float, d: float = 0.0) -> str:
+    """`G20 X=368.000 Y=0.000 Z=438.500 A=0.000 B=180.000 C=0.000 D=0.000`"""
+    parts = zip("XYZABCD", (x, y, z, a, b, c, d), strict=True)
+    return "G20 " + " ".join(f"{k}={_num(v)}" for k, v in parts)
+
+
+def format_value(name: str, value: float | int | str) -> str:
+    """Reply to `P=NAME`: pulses and counts as integers, lengths with three decimals."""
+    if isinstance(value, str):
+        return f"{name}={value}"
+    if isinstance(value, int) or (float(value).is_integer() and name[:1] not in ("H", "D")):
+        return f"{name}={int(value)}"
+    return f"{name}={_num(float(value))}"
+
+
+def format_print(register: int, value: int) -> str:
+    return f"V{register}={value}"
+
+
+def format_printf(register: int, value: float) -> str:
+    return f"V{register}={value:.3f}"
+
+
+def format_limit_alarm(joint: int, side: int) -> str:
+    """`ALM LIMIT J2+` (side +1) / `ALM LIMIT J2-` (side −1)."""
+    return f"{ALM_PREFIX}LIMIT J{joint}{'+' if side > 0 else '-'}"
+
+
+def format_cartesian_limit_alarm(axis: str, side: int) -> str:
+    """`ALM LIMIT TX+`: a Cartesian jog stopped at the edge of the reachable space or a soft limit."""
+    return f"{ALM_PREFIX}LIMIT T{axis}{'+' if side > 0 else '-'}"
+
+
+def format_error(detail: str) -> str:
+    return f"{ERR_PREFIX}{detail}"
+
+
+LIMIT_ALARM = re.compile(r"^LIMIT\s+J([1-6])([+-])$")
