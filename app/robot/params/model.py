@@ -6,6 +6,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from enum import Enum
 
+from app.robot.params.value_text import parse_number
+
 JOINTS = 6
 
 
@@ -167,12 +169,12 @@ class RobotParameters:
                 if base is not None:
                     return float(base._raw(key))
                 raise ParameterError(key, "missing")
-            try:
-                return float(raw.strip())
-            except ValueError:
+            value = parse_number(raw)
+            if value is None:
                 if base is not None:
                     return float(base._raw(key))
-                raise ParameterError(key, f"not a number: {raw!r}") from None
+                raise ParameterError(key, f"not a number: {raw!r}")
+            return value
 
         def integer(key: str) -> int:
             v = number(key)
