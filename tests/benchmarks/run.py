@@ -1,7 +1,8 @@
 """Run the benchmarks: `python tests/benchmarks/run.py [NAME…] [--json PATH]` prints a table of figures.
 
-Each `bench_*.py` beside this file holds Benchmark objects (see harness.py). NAME selects benchmarks
-whose name contains it. Not part of the default test run.
+Each `bench_*.py` beside this file holds Benchmark objects (see harness.py) and imports the harness as
+`from harness import benchmark`: Python puts this script's folder first on the path. NAME selects
+benchmarks whose name contains it. Not part of the default test run.
 """
 
 from __future__ import annotations
@@ -20,12 +21,14 @@ def _load(path: Path) -> ModuleType:
     spec = importlib.util.spec_from_file_location(f"benchmarks_{path.stem}", path)
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # dataclasses look their module up there
     spec.loader.exec_module(module)
     return module
 
 
 def main(argv: list[str] | None = None) -> int:
-    harness = _load(HERE / "harness.py")
+    import harness
+
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("names", nargs="*", help="run only benchmarks whose name contains one of these")
     parser.add_argument("--json", type=Path, help="also write {name: {value, unit, target}} to this file")
