@@ -41,6 +41,11 @@ class CartesianAxis(Enum):
         return self in (CartesianAxis.X, CartesianAxis.Y, CartesianAxis.Z)
 
 
+class IkMethod(Enum):
+    CLOSED_FORM = "closed-form"
+    DLS = "dls"  # damped least squares, the numeric fallback
+
+
 @dataclass(frozen=True, slots=True)
 class IkResult:
     """Joint angles (°) nearest the seed within the limits, or `joints is None` when unreachable."""
@@ -48,7 +53,7 @@ class IkResult:
     joints: tuple[float, ...] | None
     position_error_mm: float
     orientation_error_deg: float
-    method: str  # "closed-form" or "dls"
+    method: IkMethod
     iterations: int = 0
 
     @property
