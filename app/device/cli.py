@@ -1,0 +1,124 @@
+"""Command-line subcommands of the device layer: `sim` and `ports`.
+
+`sim` serves the simulated controller on TCP or a pseudo-terminal; `ports` lists this machine's serial
+ports."""
+
+from __future__ import annotations
+
+import argparse
+import signal
+import sys
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from types import FrameType
+from typing import Protocol
+
+from app.device.simulator.factory import make_controller
+from app.device.simulator.options import SimOptions
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    sim = sub.add_parser("sim", help="run the simulated controller on a TCP port or a pseudo-terminal")
+    add_sim_arguments(sim)
+    sim.set_defaults(run=run_sim)
+    ports = sub.add_parser("ports", help="list the serial ports of this machine")
+    ports.set_defaults(run=run_ports)
+
+
+def add_sim_arguments(parser: argparse.ArgumentParser) -> None:
+    where = parser.add_mutually_exclusive_group(required=True)
+    where.add_argument("--tcp", metavar="HOST:PORT", help="listen on HOST:PORT (PORT 0: any free port)")
+    where.add_argument("--pty", action="store_true", help="serve on a pseudo-terminal (Linux, macOS)")
+    parser.add_argument("--state", metavar="DIR", help="keep slots, parameters and position in DIR")
+    parser.add_argument("--line-rate", action="store_true", help="limit both directions to 11,520 bytes/s")
+
+
+def _host_port(text: str) -> tuple[str, int] | None:
+    host, sep, port = text.rpartition(":")
+    if not sep or not port.isdigit() or not 0 <= int(port) <= 65535:
+        return None
+    return host.strip("[]") or "127.0.0.1", int(port)
+
+
+@contextmanager
+def _until_stopped() -> Iterator[threading.Event]:
+    """An event set by SIGTERM (and SIGINT) so the main thread can end cleanly."""
+    stop = threading.Event()
+
+    def handler(signum: int, frame: FrameType | None) -> None:
+        stop.set()
+
+    previous = {sig: signal.signal(sig, handler) for sig in (signal.SIGTERM, signal.SIGINT)}
+    try:
+        yield stop
+    finally:
+        for sig, old in previous.items():
+            signal.signal(sig, old)
+
+
+def run_sim(args: argparse.Namespace) -> int:
+    options = SimOptions(state=Path(args.state) if args.state else None, line_rate=bool(args.line_rate))
+    if args.tcp is not None:
+        address = _host_port(args.tcp)
+        if address is None:
+            print(f"sim: --tcp expects HOST:PORT, not {args.tcp!r}", file=sys.stderr)
+            return 2
+    elif sys.platform == "win32":
+        print("sim: --pty needs Linux or macOS; use --tcp on Windows", file=sys.stderr)
+        return 2
+    controller = make_controller(options)
+    from app.device.simulator.ticker import Ticker
+
+    ticker = Ticker(controller)
+    server: _Server
+    if args.tcp is not None:
+        from app.device.simulator.tcp_server import TcpServer
+
+        assert address is not None
+        try:
+            tcp = TcpServer(controller, address[0], address[1], options.line_rate)
+        except OSError as exc:
+            print(f"sim: cannot listen on {args.tcp}: {exc}", file=sys.stderr)
+            return 1
+        host, port = tcp.address
+        banner = f"listening on {host}:{port}"
+        server = tcp
+    else:
+        from app.device.simulator.pty_bridge import PtyServer
+
+        pty = PtyServer(controller, options.line_rate)
+        banner = f"pty {pty.path}"
+        server = pty
+    with _until_stopped() as stop:
+        ticker.start()
+        server.start()
+        print(banner, flush=True)
+        try:
+            while not stop.wait(0.2):
+                pass
+        finally:
+            server.stop()
+            ticker.stop()
+            controller.save_state()
+    return 0
+
+
+class _Server(Protocol):
+    def start(self) -> None: ...
+
+    def stop(self) -> None: ...
+
+
+def run_ports(args: argparse.Namespace) -> int:
+    from serial.tools import list_ports
+
+    ports = sorted(list_ports.comports(), key=lambda p: p.device)
+    if not ports:
+        print("no serial ports found")
+        return 0
+    for p in ports:
+        vid_pid = f"{p.vid:04X}:{p.pid:04X}" if p.vid is not None and p.pid is not None else "-"
+        print(f"{p.device}\t{p.description or '-'}\t{vid_pid}\t{p.serial_number or '-'}")
+    return 0

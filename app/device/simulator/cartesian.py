@@ -1,0 +1,220 @@
+"""The controller's Cartesian side on the shared kinematics: teach poses, G20…G41 moves, TX…TC jogs.
+
+`make_cartesian_arm` is the one place that reaches for the kinematics."""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from app.device.simulator.motion import JOINTS, CartesianLimitReached, MotionEvent, PathMove
+from app.robot.kinematics.base import CartesianAxis, Kinematics, Pose
+from app.robot.params.model import RobotParameters
+
+JOG_STEP_S = 0.004  # a Cartesian jog solves the kinematics every few ms, not every tick
+LINE_POINTS_MAX = 2000
+
+
+def make_cartesian_arm(params: RobotParameters) -> CartesianArm | None:
+    """The arm's kinematics for `params`, or None where they cannot be built here: the Cartesian commands
+    (GCM=1 teach output, TX…TC jogs, G20/G21/G40/G41) are then answered `ERR <line>`."""
+    try:
+        from app.robot.kinematics.backends import make_kinematics
+
+        return CartesianArm(make_kinematics(params))
+    except (ImportError, RuntimeError, ValueError):
+        return None
+
+
+def _matrix(pose: Pose) -> np.ndarray:
+    """R = Rz(A) · Ry(B) · Rz(C) (protocol.md section 8)."""
+
+    def rz(t: float) -> np.ndarray:
+        c, s = math.cos(t), math.sin(t)
+        return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+    b = math.radians(pose.b)
+    ry = np.array([[math.cos(b), 0.0, math.sin(b)], [0.0, 1.0, 0.0], [-math.sin(b), 0.0, math.cos(b)]])
+    return rz(math.radians(pose.a)) @ ry @ rz(math.radians(pose.c))
+
+
+def _abc(r: np.ndarray) -> tuple[float, float, float]:
+    sin_b = math.hypot(r[0, 2], r[1, 2])
+    b = math.atan2(sin_b, r[2, 2])
+    if sin_b > 1e-9:
+        a, c = math.atan2(r[1, 2], r[0, 2]), math.atan2(r[2, 1], -r[2, 0])
+    elif r[2, 2] > 0:
+        a, c = math.atan2(r[1, 0], r[0, 0]), 0.0
+    else:
+        a, c = math.atan2(-r[1, 0], -r[0, 0]), 0.0
+    return math.degrees(a), math.degrees(b), math.degrees(c)
+
+
+def _axis_angle(r: np.ndarray) -> tuple[np.ndarray, float]:
+    angle = math.acos(max(-1.0, min(1.0, (np.trace(r) - 1.0) / 2.0)))
+    if angle < 1e-12:
+        return np.array([0.0, 0.0, 1.0]), 0.0
+    if math.pi - angle < 1e-6:
+        # half-turn: the axis is the column of R + I of largest norm
+        m = r + np.eye(3)
+        k = m[:, int(np.argmax(np.linalg.norm(m, axis=0)))]
+        return k / np.linalg.norm(k), angle
+    k = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]]) / (2.0 * math.sin(angle))
+    return k, angle
+
+
+def _rotation(k: np.ndarray, angle: float) -> np.ndarray:
+    kx = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    return np.eye(3) + math.sin(angle) * kx + (1.0 - math.cos(angle)) * (kx @ kx)
+
+
+class CartesianArm:
+    def __init__(self, kinematics: Kinematics) -> None:
+        self._kin = kinematics
+
+    def pose(self, joints_deg: Sequence[float]) -> Pose:
+        return self._kin.fk(joints_deg)
+
+    def solve(self, target: Pose, seed: Sequence[float]) -> tuple[float, ...] | None:
+        return self._kin.ik(target, seed).joints
+
+    def jog_step(
+        self, joints_deg: Sequence[float], axis: CartesianAxis, rate: float, dt: float
+    ) -> tuple[float, ...] | None:
+        return self._kin.cartesian_step(joints_deg, axis, rate, dt)
+
+    def line_move(
+        self,
+        start_deg: Sequence[float],
+        target: Pose,
+        unit_mm: float,
+        vp: float,
+        ve: float,
+        ac: float,
+        de: float,
+        pulses_per_rev: Sequence[int],
+        accelerate: bool,
+    ) -> PathMove | None:
+        """G21/G41: the TCP on a straight line (orientation turning evenly about one axis), every
+        `unit_mm` a point solved from the one before; the path runs at VP % of 100 mm/s, slower where a
+        joint would exceed VE. None where a point is out of reach."""
+        start = self.pose(start_deg)
+        p0 = np.array([start.x, start.y, start.z])
+        p1 = np.array([target.x, target.y, target.z])
+        r0 = _matrix(start)
+        k, angle = _axis_angle(r0.T @ _matrix(target))
+        length = float(np.linalg.norm(p1 - p0))
+        # a pure turn runs one point per degree, its path coordinate in degrees
+        extent = length if length > 1e-9 else math.degrees(angle)
+        if extent <= 1e-9:
+            return PathMove([self._pulses(start_deg, pulses_per_rev)] * 2, [0.0, 0.0], ve, ac, de)
+        count = min(max(math.ceil(extent / (unit_mm if length > 1e-9 else 1.0)), 1), LINE_POINTS_MAX)
+        points = [self._pulses(start_deg, pulses_per_rev)]
+        seed = tuple(start_deg)
+        for i in range(1, count + 1):
+            f = i / count
+            p = p0 + (p1 - p0) * f
+            a, b, c = _abc(r0 @ _rotation(k, angle * f))
+            joints = self.solve(Pose(float(p[0]), float(p[1]), float(p[2]), a, b, c, target.d), seed)
+            if joints is None:
+                return None
+            points.append(self._pulses(joints, pulses_per_rev))
+            seed = joints
+        step = extent / count
+        lengths = [step * i for i in range(count + 1)]
+        lengths[-1] = extent
+        pulses_per_unit = max(
+            max(abs(b - a) for a, b in zip(p, q, strict=True)) / step for p, q in itertools.pairwise(points)
+        )
+        speed = (100.0 if length > 1e-9 else 45.0) * vp / 100.0
+        if pulses_per_unit > 0:
+            speed = min(speed, ve / pulses_per_unit)
+            unit_ac, unit_de = ac / pulses_per_unit, de / pulses_per_unit
+        else:
+            unit_ac, unit_de = math.inf, math.inf
+        if accelerate:
+            return PathMove(points, lengths, speed, unit_ac, unit_de)
+        return PathMove(points, lengths, speed, math.inf, math.inf, brake=unit_de)
+
+    @staticmethod
+    def _pulses(joints_deg: Sequence[float], ppr: Sequence[int]) -> tuple[float, ...]:
+        return tuple(d * ppr[j] / 360.0 for j, d in enumerate(joints_deg))
+
+
+class CartesianJog:
+    """`TX+` … `TC-`: the TCP moves along (or turns about) a base axis at `full_rate`, ramping up and down
+    in the times VE takes with AC and DE, slower where a joint would exceed VE; it stops where the next
+    step leaves the reachable space or the joint limits, and reports `ALM LIMIT T…`."""
+
+    def __init__(
+        self,
+        arm: CartesianArm,
+        axis: CartesianAxis,
+        direction: int,
+        full_rate: float,
+        ve: float,
+        ac: float,
+        de: float,
+        pulses_per_rev: Sequence[int],
+    ) -> None:
+        self._arm, self._axis, self._direction = arm, axis, direction
+        self._full = full_rate
+        self._up = full_rate * ac / ve  # rate change per second while ramping up
+        self._down = full_rate * de / ve
+        self._ve = ve
+        self._ppr = tuple(pulses_per_rev)
+        self._rate = 0.0
+        self._stopping = False
+        self._pending = 0.0
+        self._finished = False
+
+    @property
+    def joints(self) -> frozenset[int]:
+        return frozenset(range(JOINTS))
+
+    @property
+    def finished(self) -> bool:
+        return self._finished
+
+    def stop(self) -> None:
+        self._stopping = True
+
+    def halt(self) -> None:
+        self._finished = True
+
+    def step(self, positions: list[float], dt: float) -> list[MotionEvent]:
+        if self._finished:
+            return []
+        self._pending += dt
+        if self._pending < JOG_STEP_S - 1e-12:
+            return []
+        dt, self._pending = self._pending, 0.0
+        start_rate = self._rate
+        if self._stopping:
+            self._rate = max(self._rate - self._down * dt, 0.0)
+        else:
+            self._rate = min(self._rate + self._up * dt, self._full)
+        rate = (start_rate + self._rate) / 2.0
+        if rate <= 0.0:
+            self._finished = self._stopping
+            return []
+        joints = [p * 360.0 / self._ppr[j] for j, p in enumerate(positions)]
+        moved = self._arm.jog_step(joints, self._axis, self._direction * rate, dt)
+        if moved is not None:
+            travel = (abs(b - a) * ppr / 360.0 for a, b, ppr in zip(joints, moved, self._ppr, strict=True))
+            speed = max(travel) / dt
+            if speed > self._ve:
+                scale = self._ve / speed
+                self._rate *= scale
+                moved = self._arm.jog_step(joints, self._axis, self._direction * rate * scale, dt)
+        if moved is None:
+            self._finished = True
+            return [CartesianLimitReached(self._axis.value, self._direction)]
+        for j, angle in enumerate(moved):
+            positions[j] = angle * self._ppr[j] / 360.0
+        if self._stopping and self._rate == 0.0:
+            self._finished = True
+        return []

@@ -1,0 +1,394 @@
+"""The simulated RobotAnno controller: bytes in, bytes out, modes, files, time.
+
+Thread-safe behind one lock; it knows nothing of ports (cable.py carries its bytes)."""
+
+from __future__ import annotations
+
+import threading
+from collections import deque
+from collections.abc import Callable
+from enum import Enum, auto
+
+from app.device import conventions
+from app.device.messages import ControlByte, Mode
+from app.device.simulator.clock import Clock, ManualClock
+from app.device.simulator.file_mode import FileTransfer
+from app.device.simulator.line_executor import LineExecutor, SerialLineExecutor
+from app.device.simulator.machine import Deferred, Machine
+from app.device.simulator.motion import Activity
+from app.device.simulator.slots import INI, Slot, all_slots, parse_slot_name
+from app.device.simulator.store import MemoryStore, StateStore, StoredFile, parameter_values
+from app.robot.params.document import ParamDocument, vendor_document
+from app.robot.params.model import ParameterError, RobotParameters
+
+STEP_S = 0.001  # motion is stepped in 1 ms ticks
+LINE_MAX = 4096
+_MODE_BYTES = {m.value: m for m in Mode}
+_STOP, _SKIP = ord("0"), ord(".")
+_LF = 0x0A
+_CONTINUE = frozenset([(Mode.RUN, ControlByte.RUN.value), (Mode.HOMING, ControlByte.HOMING.value)])
+
+
+class Pause(Enum):
+    """How run or homing mode was stopped: `0` runs the interrupted instruction again on continue, `.`
+    goes on with the next one."""
+
+    REPEAT = auto()
+    SKIP = auto()
+
+
+def _parameters_from_ini(body: bytes, base: RobotParameters | None) -> RobotParameters | None:
+    try:
+        return ParamDocument.from_bytes(body).parameters(base=base)
+    except (ParameterError, ValueError, UnicodeError):
+        return None
+
+
+class SimulatedController:
+    """Feed it the host's bytes with `receive`; what it sends goes to the sink set with `attach`.
+
+    Time: with a ManualClock call `advance(seconds)`; with the wall clock a ticker calls `catch_up()`.
+    Every public method takes `lock`."""
+
+    def __init__(
+        self,
+        store: StateStore | None = None,
+        clock: Clock | None = None,
+        *,
+        step_s: float = STEP_S,
+        executor_factory: Callable[[Machine, Callable[[bytes], None]], LineExecutor] = SerialLineExecutor,
+    ) -> None:
+        self.lock = threading.RLock()
+        self._store: StateStore = store if store is not None else MemoryStore()
+        self._clock: Clock = clock if clock is not None else ManualClock()
+        self._step_s = step_s
+        self._time = self._clock.now()
+        self._sink: Callable[[bytes], None] | None = None
+        self._slots: dict[Slot, StoredFile] = {}
+        self._load_flash()
+        self.machine = Machine(self._flash_params, self._load_pulses(), self._send_text)
+        self._executor = executor_factory(self.machine, self._send)
+        self._files = FileTransfer(_FlashAccess(self._slots, self._write_file), self._send)
+        self._mode = Mode.IDLE
+        self._line = bytearray()
+        self._queue: deque[bytes] = deque()
+        self._current: Activity | None = None
+        self._current_line: bytes | None = None
+        self._pause: Pause | None = None
+        self._interrupted: Activity | None = None
+        self._interrupted_line: bytes | None = None
+        self._continue_requested = False
+        self._teach_pending = False
+        self._reset_move: Activity | None = None
+        self.soft_resets = 0
+
+    # --- flash --------------------------------------------------------------------------------
+    def _load_flash(self) -> None:
+        for slot in all_slots():
+            stored = self._store.load_slot(slot)
+            if stored is not None:
+                self._slots[slot] = stored
+        vendor = vendor_document()
+        if INI not in self._slots:
+            self._slots[INI] = StoredFile(b"Parameter.ini", vendor.body_bytes())
+        vendor_params = vendor.parameters()
+        params: RobotParameters | None = None
+        values = self._store.load_parameters()
+        if values is not None:
+            try:
+                params = RobotParameters.from_values(values)
+            except ParameterError:
+                params = None
+        if params is None:
+            params = _parameters_from_ini(self._slots[INI].body, vendor_params) or vendor_params
+        self._flash_params = params
+
+    def _load_pulses(self) -> list[float]:
+        joints = self._store.load_position() or self._flash_params.power_on_angles
+        ppr = self._flash_params.pulses_per_rev
+        return [d * ppr[j] / 360.0 for j, d in enumerate(joints)]
+
+    def _write_file(self, slot: Slot, name: bytes, body: bytes) -> None:
+        stored = StoredFile(name, body)
+        self._store.save_slot(slot, stored)
+        self._slots[slot] = stored
+        if slot == INI:
+            params = _parameters_from_ini(body, self.machine.params)
+            if params is not None:
+                self._flash_params = params
+                self._store.save_parameters(parameter_values(params))
+                self.machine.apply_parameters(params)
+
+    # --- wiring -------------------------------------------------------------------------------
+    def attach(self, sink: Callable[[bytes], None] | None) -> None:
+        """Where the controller's bytes go (one line at a time: the last one attached wins)."""
+        with self.lock:
+            self._sink = sink
+
+    def _send(self, data: bytes) -> None:
+        if self._sink is not None and data:
+            self._sink(data)
+
+    def _send_text(self, text: str | bytes) -> None:
+        data = text if isinstance(text, bytes) else text.encode("ascii")
+        self._send(data + conventions.EOL)
+
+    # --- what tests and views read ------------------------------------------------------------
+    @property
+    def clock(self) -> Clock:
+        return self._clock
+
+    @property
+    def now(self) -> float:
+        with self.lock:
+            return self._time
+
+    @property
+    def mode(self) -> Mode:
+        with self.lock:
+            return self._mode
+
+    @property
+    def joints_deg(self) -> tuple[float, ...]:
+        with self.lock:
+            return self.machine.joints_deg
+
+    @property
+    def joints_pulses(self) -> tuple[float, ...]:
+        with self.lock:
+            return tuple(self.machine.engine.positions)
+
+    @property
+    def parameters(self) -> RobotParameters:
+        with self.lock:
+            return self.machine.params
+
+    @property
+    def at_rest(self) -> bool:
+        with self.lock:
+            return self.machine.at_rest
+
+    @property
+    def paused(self) -> bool:
+        with self.lock:
+            return self._pause is not None
+
+    def slot(self, slot: Slot | str) -> StoredFile | None:
+        """What a slot holds (None: never written); `slot` a Slot or its name (`T_5`, `ST`, `INI`, `oq`)."""
+        key = slot if isinstance(slot, Slot) else parse_slot_name(slot)
+        with self.lock:
+            return None if key is None else self._slots.get(key)
+
+    def set_input(self, index: int, level: bool) -> None:
+        """Input pin i00…i15 high (True) or low."""
+        with self.lock:
+            self.machine.pins.inputs[index] = level
+
+    def set_home_sensor(self, joint: int, level: bool) -> None:
+        """HOME sensor of joint 1…6 (HM0…HM5)."""
+        with self.lock:
+            self.machine.pins.home_sensors[joint - 1] = level
+
+    # --- time ---------------------------------------------------------------------------------
+    def advance(self, seconds: float) -> None:
+        """Let `seconds` of simulated time pass (manual clock only), in ticks of at most STEP_S."""
+        clock = self._clock
+        if not isinstance(clock, ManualClock):
+            raise RuntimeError("advance() needs a manual clock; the wall clock runs by itself")
+        with self.lock:
+            clock.advance(seconds)
+            self._run_until(clock.now())
+
+    def catch_up(self) -> None:
+        """Simulate up to the clock's present (the ticker's call)."""
+        with self.lock:
+            self._run_until(self._clock.now())
+
+    def _run_until(self, t: float) -> None:
+        while t - self._time > 1e-9:
+            dt = min(self._step_s, t - self._time)
+            self._time += dt
+            self._tick(dt)
+        if t > self._time:
+            self._time = t
+
+    def _tick(self, dt: float) -> None:
+        self.machine.step(dt)
+        if self._mode is Mode.FILE:
+            self._files.tick(self._time)
+            self._leave_file_mode_if_done()
+        self._after_change()
+
+    # --- bytes from the host ------------------------------------------------------------------
+    def receive(self, data: bytes) -> None:
+        """Bytes arriving from the host, now (on the wall clock, the simulation first catches up)."""
+        with self.lock:
+            self._run_until(self._clock.now())
+            for byte in data:
+                self._on_byte(byte)
+            self._after_change()
+
+    def _on_byte(self, byte: int) -> None:
+        if byte == ControlByte.SOFT_RESET and self.machine.params.soft_reset_enabled:
+            self._soft_reset()
+            return
+        if byte == ControlByte.SOFT_RESET and self._mode is not Mode.FILE:
+            return  # disabled by the parameter file: ignored (in a file body it is a body byte)
+        if self._mode is Mode.FILE:
+            self._files.on_byte(byte, self._time)
+            self._leave_file_mode_if_done()
+            return
+        if byte in _MODE_BYTES or byte == ControlByte.QUERY:
+            self._on_control(byte)
+            return
+        if not self._line and byte in (_STOP, _SKIP):
+            self._on_stop(Pause.REPEAT if byte == _STOP else Pause.SKIP)
+            return
+        if byte == _LF:
+            line = bytes(self._line).removesuffix(b"\r")
+            self._line.clear()
+            if line.strip():
+                self._on_line(line)
+            return
+        if len(self._line) < LINE_MAX:
+            self._line.append(byte)
+
+    def _on_control(self, byte: int) -> None:
+        mode = self._mode
+        if byte == ControlByte.QUERY:
+            self._send(bytes([mode.value]))
+        elif byte == ControlByte.IDLE:
+            self._request_idle()
+        elif mode is Mode.IDLE:
+            self._enter(_MODE_BYTES[byte])
+        elif (mode, byte) in _CONTINUE and self._pause is not None:
+            self._continue_requested = True
+
+    def _request_idle(self) -> None:
+        mode = self._mode
+        if mode is Mode.DEBUG:
+            self.machine.stop_all()
+            self._drop_lines()
+            self._mode = Mode.IDLE
+        elif mode in (Mode.RUN, Mode.HOMING) and self._pause is not None and self.machine.at_rest:
+            # [convention] only once paused with 0x30 and every axis has come to rest; else ignored
+            self._drop_lines()
+            self._pause = None
+            self._mode = Mode.IDLE
+
+    def _enter(self, mode: Mode) -> None:
+        self._line.clear()
+        if mode is Mode.RESET:
+            move = self.machine.move_joints(conventions.RESET_TARGET_DEG)
+            if move is None:
+                return  # refused (servo off, a limit): stays idle, the refusal was answered
+            self._reset_move = move
+        if mode is Mode.FILE:
+            self._files.reset()
+        self._mode = mode
+
+    def _on_stop(self, pause: Pause) -> None:
+        mode = self._mode
+        if mode is Mode.DEBUG:
+            self.machine.stop_all()
+            self._drop_lines()
+            self._teach_pending = pause is Pause.REPEAT
+        elif mode in (Mode.RUN, Mode.HOMING):
+            current = self._current
+            if current is not None and not current.finished and self._pause is None:
+                self._interrupted, self._interrupted_line = current, self._current_line
+            self._pause = pause
+            self._continue_requested = False
+            self.machine.stop_all()
+
+    def _on_line(self, line: bytes) -> None:
+        if self._mode in (Mode.DEBUG, Mode.RUN, Mode.HOMING):
+            self._queue.append(line)
+        # [convention] lines arriving in idle (and reset) mode are ignored
+
+    def _drop_lines(self) -> None:
+        self._queue.clear()
+        self._current = None
+        self._current_line = None
+        self._interrupted = None
+        self._interrupted_line = None
+        self._continue_requested = False
+
+    # --- what follows any change --------------------------------------------------------------
+    def _after_change(self) -> None:
+        m = self.machine
+        if self._mode is Mode.RESET and self._reset_move is not None and self._reset_move.finished:
+            self._reset_move = None
+            self._mode = Mode.IDLE
+        if self._continue_requested and m.at_rest:
+            self._continue()
+        self._run_lines()
+        if self._teach_pending and m.at_rest:
+            self._teach_pending = False
+            text = m.teach_text()
+            self._send_text(text if text is not None else conventions.format_error("0"))
+        if m.at_rest:
+            self._store.save_position(m.joints_deg)  # the stores skip a position they hold already
+
+    def _continue(self) -> None:
+        self._continue_requested = False
+        pause, self._pause = self._pause, None
+        interrupted, line = self._interrupted, self._interrupted_line
+        self._interrupted, self._interrupted_line = None, None
+        if pause is not Pause.REPEAT or interrupted is None:
+            self._current = None
+        elif isinstance(interrupted, Deferred):
+            # [convention] a move runs again to the same target (a relative move is not added twice)
+            self._current = interrupted.remaining()
+            self.machine.engine.start(self._current)
+        elif line is not None:
+            self._current = self._executor.execute(line, self._mode)
+
+    def _run_lines(self) -> None:
+        while (
+            self._queue
+            and self._mode in (Mode.DEBUG, Mode.RUN, Mode.HOMING)
+            and self._pause is None
+            and (self._current is None or self._current.finished)
+        ):
+            line = self._queue.popleft()
+            self._current_line = line
+            self._current = self._executor.execute(line, self._mode)
+
+    def _leave_file_mode_if_done(self) -> None:
+        if self._files.wants_idle:
+            self._files.reset()
+            self._mode = Mode.IDLE
+
+    # --- soft reset ---------------------------------------------------------------------------
+    def _soft_reset(self) -> None:
+        """0x18 (with `_flagSoftRst=1`): the board restarts. Motion stops at once, a transfer under way is
+        dropped (its slot intact), RAM comes from the parameter file and the position counters from the
+        power-on angles `_rePosJ#`; only the flash (slots, parameters) is kept."""
+        self.soft_resets += 1
+        self.machine.power_on(self._flash_params)
+        self._files.reset()
+        self._line.clear()
+        self._drop_lines()
+        self._pause = None
+        self._teach_pending = False
+        self._reset_move = None
+        self._mode = Mode.IDLE
+        self._store.save_position(self.machine.joints_deg)
+
+    def save_state(self) -> None:
+        """Keep the position where it stands now (also when the arm is moving: a process ends)."""
+        with self.lock:
+            self._store.save_position(self.machine.joints_deg)
+
+
+class _FlashAccess:
+    """The slots as file mode sees them."""
+
+    def __init__(self, slots: dict[Slot, StoredFile], write: Callable[[Slot, bytes, bytes], None]) -> None:
+        self._slots = slots
+        self.write_file = write
+
+    def read_body(self, slot: Slot) -> bytes:
+        stored = self._slots.get(slot)
+        return b"" if stored is None else stored.body
