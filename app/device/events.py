@@ -1,0 +1,94 @@
+"""Typed events a Session emits; the Qt bridge re-emits them as signals queued to the GUI thread."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+
+from app.device.link import Traffic
+from app.device.messages import Message, Mode
+
+
+class SessionState(Enum):
+    """The link to the controller as the application sees it."""
+
+    DISCONNECTED = "disconnected"
+    CONNECTING = "connecting"
+    ONLINE = "online"  # port open, controller answering (or in file mode, where it does not poll)
+    NOT_RESPONDING = "not responding"  # port open, polls unanswered
+    LOST = "lost"  # the port vanished (USB adapter pulled)
+
+    @property
+    def is_open(self) -> bool:
+        return self in (SessionState.ONLINE, SessionState.NOT_RESPONDING)
+
+
+# The one transition table of the session; anything else is a programming error.
+TRANSITIONS: dict[SessionState, frozenset[SessionState]] = {
+    SessionState.DISCONNECTED: frozenset({SessionState.CONNECTING}),
+    SessionState.CONNECTING: frozenset({SessionState.ONLINE, SessionState.DISCONNECTED}),
+    SessionState.ONLINE: frozenset(
+        {SessionState.NOT_RESPONDING, SessionState.LOST, SessionState.DISCONNECTED}
+    ),
+    SessionState.NOT_RESPONDING: frozenset(
+        {SessionState.ONLINE, SessionState.LOST, SessionState.DISCONNECTED}
+    ),
+    SessionState.LOST: frozenset({SessionState.CONNECTING, SessionState.DISCONNECTED}),
+}
+
+
+class JobKind(Enum):
+    CONNECT = "connect"
+    MODE_CHANGE = "mode change"
+    UPLOAD = "upload"
+    READ_BACK = "read back"
+    QUERY = "query"
+    TEACH = "teach"
+
+
+@dataclass(frozen=True, slots=True)
+class StateChanged:
+    state: SessionState
+    reason: str = ""
+
+
+@dataclass(frozen=True, slots=True)
+class ModeChanged:
+    mode: Mode | None
+
+
+@dataclass(frozen=True, slots=True)
+class HealthChanged:
+    answered: int
+    missed: int  # polls unanswered in a row
+
+
+@dataclass(frozen=True, slots=True)
+class MessageReceived:
+    message: Message
+
+
+@dataclass(frozen=True, slots=True)
+class TrafficPassed:
+    traffic: Traffic
+
+
+@dataclass(frozen=True, slots=True)
+class JobProgress:
+    job_id: int
+    kind: JobKind
+    done: int
+    total: int
+
+
+@dataclass(frozen=True, slots=True)
+class JobFinished:
+    job_id: int
+    kind: JobKind
+    ok: bool
+    error: str = ""
+
+
+SessionEvent = (
+    StateChanged | ModeChanged | HealthChanged | MessageReceived | TrafficPassed | JobProgress | JobFinished
+)

@@ -1,0 +1,138 @@
+"""Uploads to a controller slot and read-backs, as jobs: progress, cancel, and verification by read-back.
+
+A slot is never left half-written by us: a cancelled upload stops sending, and the controller drops the
+incomplete body after its timeout with `ERR timeout`, keeping what the slot held before.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from app.device import conventions, protocol
+from app.device.events import JobKind
+from app.device.jobs import Job, JobCancelled, JobFailed
+from app.device.link import Origin
+from app.device.messages import ControlByte, ErrorReply, Message, Mode, Ok, RawData
+from app.device.mode_change import change_mode
+from app.device.protocol import Slot
+
+if TYPE_CHECKING:
+    from app.device.session import Session
+
+_READ_QUIET_S = 0.5  # a read-back has ended when nothing more arrives for this long
+_PROGRESS_EVERY_S = 0.05
+
+
+@dataclass(frozen=True, slots=True)
+class UploadResult:
+    slot: Slot
+    bytes_sent: int
+    verified: bool
+
+
+def upload(
+    session: Session,
+    slot: Slot,
+    name: str,
+    body: str | bytes,
+    *,
+    verify: bool = True,
+    leave_file_mode: bool = True,
+) -> Job:
+    """Upload `body` to `slot`. The job's result is an UploadResult; progress counts bytes of the message."""
+    encoding = session.encoding
+    # Raises ValueError at once, on the caller's thread, for a body that must not be sent.
+    data = protocol.upload(slot, name, body, encoding)
+    body_bytes = protocol.upload_body(body, encoding)
+
+    def work(job: Job) -> UploadResult:
+        change_mode(session, job, Mode.FILE)
+        try:
+            link = session.require_link()
+            mark = session.log.mark()
+            ticket = link.send(data, Origin.UPLOAD)
+            _follow(session, job, ticket, len(data))
+            reply = session.wait_for(job, _is_file_reply, mark, conventions.FILE_TIMEOUT_S + 1.0)
+            if reply is None:
+                raise JobFailed(f"no answer after uploading {slot}: the controller did not say OK")
+            if isinstance(reply, ErrorReply):
+                raise JobFailed(f"the controller refused the upload to {slot}: ERR {reply.detail}")
+            verified = False
+            if verify:
+                back = _read(session, job, slot, len(body_bytes))
+                if back != body_bytes:
+                    raise JobFailed(
+                        f"verification failed: {slot} holds {len(back)} bytes that differ from the "
+                        f"{len(body_bytes)} sent"
+                    )
+                verified = True
+            return UploadResult(slot, len(data), verified)
+        finally:
+            if leave_file_mode:
+                _leave_file_mode(session)
+
+    return session.submit(JobKind.UPLOAD, work)
+
+
+def read_back(session: Session, slot: Slot, n: int, *, leave_file_mode: bool = True) -> Job:
+    """Read up to `n` bytes of a slot's stored body; the job's result is the bytes."""
+
+    def work(job: Job) -> bytes:
+        change_mode(session, job, Mode.FILE)
+        try:
+            return _read(session, job, slot, n)
+        finally:
+            if leave_file_mode:
+                _leave_file_mode(session)
+
+    return session.submit(JobKind.READ_BACK, work)
+
+
+def _is_file_reply(message: Message) -> bool:
+    return isinstance(message, Ok | ErrorReply)
+
+
+def _follow(session: Session, job: Job, ticket: int, total: int) -> None:
+    """Report progress while the link writes the message; cancel stops the rest of it."""
+    link = session.require_link()
+    while not link.wait_sent(ticket, _PROGRESS_EVERY_S):
+        session.progress(job, link.sent_bytes(ticket), total)
+        if job.cancelled:
+            link.cancel(ticket)
+            # The controller drops the incomplete body after its timeout and keeps the old slot.
+            raise JobCancelled("upload cancelled: the slot keeps what it held before")
+    session.progress(job, total, total)
+
+
+def _read(session: Session, job: Job, slot: Slot, n: int) -> bytes:
+    link = session.require_link()
+    chunks: list[bytes] = []
+    got = 0
+    session.expect_raw(n)
+    try:
+        mark = session.log.mark()
+        link.send(protocol.read_back(slot, n), Origin.UPLOAD)
+        deadline = time.monotonic() + conventions.FILE_TIMEOUT_S
+        while got < n:
+            if session.wait_for(job, lambda m: isinstance(m, RawData), mark, _READ_QUIET_S) is None:
+                if got or time.monotonic() > deadline:
+                    break  # min(n, stored length) bytes: a shorter file has simply ended
+                continue
+            for seq, message in session.log.since(mark):
+                mark = seq
+                if isinstance(message, RawData):
+                    chunks.append(message.data)
+                    got += len(message.data)
+            session.progress(job, got, n)
+        return b"".join(chunks)
+    finally:
+        session.end_raw()
+
+
+def _leave_file_mode(session: Session) -> None:
+    link = session.link
+    if link is not None and session.mode is Mode.FILE:
+        link.send(protocol.control(ControlByte.IDLE), Origin.UPLOAD)
+        session.note_mode(None)  # polling resumes and learns the mode

@@ -1,0 +1,108 @@
+"""Long operations (mode changes, uploads, read-backs) run one at a time on a worker thread."""
+
+from __future__ import annotations
+
+import itertools
+import queue
+import threading
+from collections.abc import Callable
+from concurrent.futures import Future
+from dataclasses import dataclass, field
+from typing import Any
+
+from app.device.events import JobFinished, JobKind, JobProgress, SessionEvent
+
+
+class JobCancelled(Exception):
+    """Raised inside a job when its cancel was asked for."""
+
+
+class JobFailed(Exception):
+    """A job could not do what it was asked; the message says why, for the person who asked."""
+
+
+@dataclass(eq=False)
+class Job:
+    """A handle on a queued or running operation: its result future, progress and cancel."""
+
+    id: int
+    kind: JobKind
+    future: Future = field(default_factory=Future)
+    _cancel: threading.Event = field(default_factory=threading.Event)
+
+    def cancel(self) -> None:
+        self._cancel.set()
+
+    @property
+    def cancelled(self) -> bool:
+        return self._cancel.is_set()
+
+    def check_cancelled(self) -> None:
+        if self._cancel.is_set():
+            raise JobCancelled(f"{self.kind.value} cancelled")
+
+    def result(self, timeout: float | None = None) -> Any:
+        """For worker threads and tests only: wait for the outcome (raises what the job raised)."""
+        return self.future.result(timeout)
+
+
+class JobRunner:
+    """One worker thread executing jobs in order; reports progress and the end of each as events."""
+
+    def __init__(self, emit: Callable[[SessionEvent], None]) -> None:
+        self._emit = emit
+        self._ids = itertools.count(1)
+        self._queue: queue.Queue[tuple[Job, Callable[[Job], Any]] | None] = queue.Queue()
+        self._current: Job | None = None
+        self._thread = threading.Thread(target=self._loop, name="session-jobs", daemon=True)
+        self._thread.start()
+
+    def submit(self, kind: JobKind, work: Callable[[Job], Any]) -> Job:
+        job = Job(next(self._ids), kind)
+        self._queue.put((job, work))
+        return job
+
+    def progress(self, job: Job, done: int, total: int) -> None:
+        self._emit(JobProgress(job.id, job.kind, done, total))
+
+    def cancel_all(self) -> None:
+        """Cancel the running job and everything queued (after an emergency stop or a lost port)."""
+        current = self._current
+        if current is not None:
+            current.cancel()
+        while True:
+            try:
+                item = self._queue.get_nowait()
+            except queue.Empty:
+                break
+            if item is not None:
+                job, _ = item
+                job.cancel()
+                self._finish(job, JobCancelled(f"{job.kind.value} cancelled"))
+
+    def stop(self, timeout: float = 2.0) -> None:
+        self.cancel_all()
+        self._queue.put(None)
+        if threading.current_thread() is not self._thread:
+            self._thread.join(timeout)
+
+    def _loop(self) -> None:
+        while (item := self._queue.get()) is not None:
+            job, work = item
+            self._current = job
+            try:
+                if job.cancelled:
+                    raise JobCancelled(f"{job.kind.value} cancelled")
+                result = work(job)
+            except Exception as exc:  # every failure is reported as an event, never lost in a thread
+                self._finish(job, exc)
+            else:
+                job.future.set_result(result)
+                self._emit(JobFinished(job.id, job.kind, True))
+            finally:
+                self._current = None
+
+    def _finish(self, job: Job, exc: Exception) -> None:
+        if not job.future.done():
+            job.future.set_exception(exc)
+        self._emit(JobFinished(job.id, job.kind, False, str(exc)))

@@ -1,0 +1,85 @@
+"""Mode changes as protocol.md section 2 requires them: stop first where needed, through idle, confirmed."""
+
+from __future__ import annotations
+
+import time
+from typing import TYPE_CHECKING
+
+from app.device import conventions, protocol
+from app.device.jobs import Job, JobFailed
+from app.device.link import Origin
+from app.device.messages import ControlByte, Mode
+
+if TYPE_CHECKING:
+    from app.device.session import Session
+
+# How long a mode may take to show itself: run/homing decelerate after 0x30; reset drives home.
+_LEAVE_TIMEOUT_S = 10.0
+_RESET_TIMEOUT_S = 120.0
+_RETRY_S = 0.2
+_FILE_SILENCE_S = 0.3
+
+
+def change_mode(session: Session, job: Job, target: Mode) -> Mode:
+    """Bring the controller to `target` and confirm it; returns the mode reached, raises JobFailed."""
+    current = session.mode if session.mode is Mode.FILE else session.ask_mode(job)
+    if current is None:
+        raise JobFailed("the controller does not answer 0x05: check the cable and that it is powered")
+    if current is target:
+        return current
+    if current is not Mode.IDLE:
+        _leave(session, job, current)
+    if target is Mode.IDLE:
+        return Mode.IDLE
+    link = session.require_link()
+    if target is Mode.FILE:
+        session.suspend_polling()
+        link.send(protocol.control(ControlByte.FILE), Origin.USER)
+        if session.ask_mode(job, _FILE_SILENCE_S) is not None:  # file mode is silent to 0x05
+            session.resume_polling()
+            raise JobFailed("the controller did not enter file mode")
+        session.note_mode(Mode.FILE)
+        session.resume_polling()
+        return Mode.FILE
+    link.send(protocol.control(ControlByte(target.value)), Origin.USER)
+    # Reset may be over (and back in idle) before the first 0x05.
+    wanted = {target, Mode.IDLE} if target is Mode.RESET else {target}
+    reached = _await_mode(session, job, wanted, conventions.MODE_CONFIRM_TIMEOUT_S)
+    if reached is None:
+        raise JobFailed(f"the controller did not confirm {target.name.lower()} mode")
+    return reached
+
+
+def _leave(session: Session, job: Job, current: Mode) -> None:
+    """From `current` to idle."""
+    link = session.require_link()
+    if current is Mode.RESET:
+        if _await_mode(session, job, {Mode.IDLE}, _RESET_TIMEOUT_S) is None:
+            raise JobFailed("reset did not end in idle")
+        return
+    if current in (Mode.RUN, Mode.HOMING):
+        # 0x10 takes effect only after a 0x30 pause, once the arm has stopped: repeat it until idle.
+        link.send_urgent(protocol.control(ControlByte.STOP), Origin.USER)
+        deadline = time.monotonic() + _LEAVE_TIMEOUT_S
+        while time.monotonic() < deadline:
+            link.send(protocol.control(ControlByte.IDLE), Origin.USER)
+            if session.ask_mode(job, _RETRY_S) is Mode.IDLE:
+                return
+            job.check_cancelled()
+        raise JobFailed(f"the controller stayed in {current.name.lower()} mode after stop and 0x10")
+    link.send(protocol.control(ControlByte.IDLE), Origin.USER)
+    if current is Mode.FILE:
+        session.note_mode(None)  # 0x05 answers again from here on
+    if _await_mode(session, job, {Mode.IDLE}, conventions.MODE_CONFIRM_TIMEOUT_S) is None:
+        raise JobFailed(f"the controller did not leave {current.name.lower()} mode")
+
+
+def _await_mode(session: Session, job: Job, wanted: set[Mode], timeout: float) -> Mode | None:
+    deadline = time.monotonic() + timeout
+    while True:
+        mode = session.ask_mode(job, min(0.5, max(0.05, deadline - time.monotonic())))
+        if mode in wanted:
+            return mode
+        if time.monotonic() >= deadline:
+            return None
+        time.sleep(_RETRY_S if mode is not None else 0)

@@ -1,0 +1,443 @@
+"""The controller as the application sees it: link state, current mode, link health, commands and jobs.
+
+Threads: the link's reader feeds the decoder here (`_on_bytes`); a poller thread sends `0x05`; a job
+thread runs long operations (mode changes, uploads, read-backs). Every method is safe to call from the GUI
+thread and returns at once. Events go to one `listener`, called from those threads; the Qt bridge in
+`app/ui/` queues them to the GUI thread.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections import deque
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+
+from app.device import conventions, protocol
+from app.device.decoder import Decoder
+from app.device.events import (
+    TRANSITIONS,
+    HealthChanged,
+    JobKind,
+    MessageReceived,
+    ModeChanged,
+    SessionEvent,
+    SessionState,
+    StateChanged,
+    TrafficPassed,
+)
+from app.device.jobs import Job, JobFailed, JobRunner
+from app.device.link import Link, LinkError, Origin, Traffic
+from app.device.messages import ControlByte, Message, Mode, ModeReport, TeachPosition, ValueReply
+from app.robot.kinematics.base import CartesianAxis
+from app.robot.params.model import RobotParameters
+
+
+@dataclass(frozen=True, slots=True)
+class SessionOptions:
+    poll_hz: float = conventions.POLL_HZ_DEFAULT
+    encoding: str = conventions.WIRE_ENCODING_DEFAULT
+
+
+class MessageLog:
+    """Recent messages with sequence numbers, so a job can wait for a reply that follows its request."""
+
+    def __init__(self, keep: int = 512) -> None:
+        self._items: deque[tuple[int, Message]] = deque(maxlen=keep)
+        self._seq = 0
+        self._cond = threading.Condition()
+
+    def mark(self) -> int:
+        with self._cond:
+            return self._seq
+
+    def add(self, message: Message) -> None:
+        with self._cond:
+            self._seq += 1
+            self._items.append((self._seq, message))
+            self._cond.notify_all()
+
+    def since(self, mark: int) -> list[tuple[int, Message]]:
+        """Messages after `mark`, with their sequence numbers, oldest first."""
+        with self._cond:
+            return [(seq, m) for seq, m in self._items if seq > mark]
+
+    def wait_for(
+        self, accept: Callable[[Message], bool], since: int, timeout: float, cancelled: Callable[[], bool]
+    ) -> Message | None:
+        """The first message after `since` that `accept`s, or None on timeout or cancel."""
+        deadline = time.monotonic() + timeout
+        with self._cond:
+            while True:
+                for seq, message in self._items:
+                    if seq > since and accept(message):
+                        return message
+                remaining = deadline - time.monotonic()
+                if remaining <= 0 or cancelled():
+                    return None
+                self._cond.wait(min(remaining, 0.05))
+
+    def wake(self) -> None:
+        with self._cond:
+            self._cond.notify_all()
+
+
+class Session:
+    """One controller connection at a time. Construct, `connect(url)`, use, `close()`."""
+
+    def __init__(
+        self,
+        listener: Callable[[SessionEvent], None],
+        options: SessionOptions = SessionOptions(),
+        parameters: RobotParameters | None = None,
+    ) -> None:
+        self._listener = listener
+        self._options = options
+        self._encoding = options.encoding
+        self.parameters = parameters  # the parameter file in use (e-stop, host-enforced limits)
+        self._lock = threading.RLock()
+        self._state = SessionState.DISCONNECTED
+        self._mode: Mode | None = None
+        self._link: Link | None = None
+        self._url = ""
+        self._decoder = Decoder(self._encoding)
+        self.log = MessageLog()
+        self._answered = 0
+        self._missed = 0
+        self._poll_outstanding = False
+        self._poll_suspended = 0  # jobs that need the line quiet (file mode)
+        self._stop = threading.Event()
+        self._jobs = JobRunner(self._emit)
+        self._poller = threading.Thread(target=self._poll_loop, name="session-poller", daemon=True)
+        self._poller.start()
+
+    # --- state ----------------------------------------------------------------------------------
+    @property
+    def state(self) -> SessionState:
+        return self._state
+
+    @property
+    def mode(self) -> Mode | None:
+        return self._mode
+
+    @property
+    def url(self) -> str:
+        return self._url
+
+    @property
+    def encoding(self) -> str:
+        return self._encoding
+
+    @property
+    def link(self) -> Link | None:
+        return self._link
+
+    @property
+    def health(self) -> tuple[int, int]:
+        return self._answered, self._missed
+
+    def _emit(self, event: SessionEvent) -> None:
+        self._listener(event)
+
+    def _set_state(self, state: SessionState, reason: str = "") -> None:
+        with self._lock:
+            if state is self._state:
+                return
+            if state not in TRANSITIONS[self._state]:
+                raise RuntimeError(f"session: no transition {self._state.name} -> {state.name}")
+            self._state = state
+        self._emit(StateChanged(state, reason))
+
+    def _set_mode(self, mode: Mode | None) -> None:
+        with self._lock:
+            if mode is self._mode:
+                return
+            self._mode = mode
+        self._emit(ModeChanged(mode))
+
+    # --- connecting -----------------------------------------------------------------------------
+    def connect(self, url: str, encoding: str | None = None) -> Job:
+        """Open the port on the job thread; the outcome arrives as StateChanged (with a reason on failure)."""
+        with self._lock:
+            if self._state.is_open or self._state is SessionState.CONNECTING:
+                self._close_link("reconnecting")
+            self._set_state(SessionState.CONNECTING)
+            self._url = url
+            self._encoding = encoding or self._options.encoding
+            self._decoder = Decoder(self._encoding)
+        return self._jobs.submit(JobKind.CONNECT, lambda job: self._open(url))
+
+    def _open(self, url: str) -> None:
+        try:
+            link = Link.open(
+                url, on_receive=self._on_bytes, on_lost=self._on_lost, on_traffic=self._on_traffic
+            )
+        except LinkError as exc:
+            self._set_state(SessionState.DISCONNECTED, str(exc))
+            raise JobFailed(str(exc)) from exc
+        with self._lock:
+            self._link = link
+            self._answered = self._missed = 0
+            self._poll_outstanding = False
+            self._poll_suspended = 0
+            self._mode = None
+        self._set_state(SessionState.ONLINE)
+        self._send_poll()
+
+    def disconnect(self) -> None:
+        """Close the port (a hold-jog is stopped first by the caller's stop; see jog_stop_all)."""
+        self._jobs.cancel_all()
+        with self._lock:
+            self._close_link("disconnected")
+            if self._state is not SessionState.DISCONNECTED:
+                self._set_state(SessionState.DISCONNECTED)
+
+    def _close_link(self, reason: str) -> None:
+        link, self._link = self._link, None
+        if link is not None:
+            link.close()
+        self._set_mode(None)
+
+    def close(self) -> None:
+        """End the session for good: port closed, threads stopped (bounded in time)."""
+        self.disconnect()
+        self._stop.set()
+        self.log.wake()
+        self._jobs.stop()
+        self._poller.join(1.0)
+
+    def _on_lost(self, reason: str) -> None:
+        self._jobs.cancel_all()
+        with self._lock:
+            if self._state.is_open:
+                self._link = None
+                self._set_mode(None)
+                self._set_state(SessionState.LOST, reason)
+
+    # --- incoming -------------------------------------------------------------------------------
+    def _on_traffic(self, traffic: Traffic) -> None:
+        self._emit(TrafficPassed(traffic))
+
+    def _on_bytes(self, data: bytes) -> None:
+        with self._lock:
+            messages = self._decoder.feed(data)
+        for message in messages:
+            if isinstance(message, ModeReport):
+                with self._lock:
+                    self._poll_outstanding = False
+                    self._answered += 1
+                    changed_health = self._missed != 0
+                    self._missed = 0
+                self._set_mode(message.mode)
+                if self._state is SessionState.NOT_RESPONDING:
+                    self._set_state(SessionState.ONLINE)
+                if changed_health or self._answered % 4 == 1:
+                    self._emit(HealthChanged(self._answered, self._missed))
+            self.log.add(message)
+            self._emit(MessageReceived(message))
+
+    # --- polling --------------------------------------------------------------------------------
+    def _polling_active(self) -> bool:
+        return (
+            self._state.is_open
+            and self._link is not None
+            and self._mode is not Mode.FILE
+            and self._poll_suspended == 0
+        )
+
+    def _send_poll(self) -> None:
+        link = self._link
+        if link is not None:
+            link.send(protocol.control(ControlByte.QUERY), Origin.POLL)
+
+    def _poll_loop(self) -> None:
+        period = 1.0 / self._options.poll_hz
+        while not self._stop.wait(period):
+            with self._lock:
+                if not self._polling_active():
+                    continue
+                if self._poll_outstanding:
+                    self._missed += 1
+                    missed = self._missed
+                else:
+                    missed = -1
+                self._poll_outstanding = True
+            if missed >= 0:
+                self._emit(HealthChanged(self._answered, missed))
+                if missed >= conventions.UNANSWERED_POLLS_LIMIT and self._state is SessionState.ONLINE:
+                    self._set_state(
+                        SessionState.NOT_RESPONDING, f"{missed} polls unanswered: is the controller on?"
+                    )
+            self._send_poll()
+
+    def suspend_polling(self) -> None:
+        with self._lock:
+            self._poll_suspended += 1
+            self._poll_outstanding = False
+
+    def resume_polling(self) -> None:
+        with self._lock:
+            self._poll_suspended = max(0, self._poll_suspended - 1)
+
+    # --- sending --------------------------------------------------------------------------------
+    def send(self, data: bytes, origin: Origin = Origin.USER) -> int | None:
+        """Queue raw bytes (console, commands). None when not connected."""
+        link = self._link
+        return None if link is None else link.send(data, origin)
+
+    def send_line(self, text: str, origin: Origin = Origin.USER) -> int | None:
+        return self.send(protocol.line(text, self._encoding), origin)
+
+    def send_control(self, byte: ControlByte, origin: Origin = Origin.USER) -> int | None:
+        return self.send(protocol.control(byte), origin)
+
+    # --- debug-mode commands (no reply expected) ------------------------------------------------
+    def jog(self, joint: int, direction: protocol.JogDirection) -> None:
+        self.send(protocol.jog(joint, direction), Origin.JOG)
+
+    def jog_stop(self, joint: int) -> None:
+        """`J#0` ahead of anything queued: a stop never waits behind other lines."""
+        link = self._link
+        if link is not None:
+            link.send_urgent(protocol.jog(joint, protocol.JogDirection.STOP), Origin.JOG)
+
+    def stop_motion(self) -> None:
+        """`0`: stop all motion (debug mode: the controller then reports the position)."""
+        link = self._link
+        if link is not None:
+            link.send_urgent(protocol.stop_line(), Origin.JOG)
+
+    def cartesian_jog(self, axis: CartesianAxis, direction: protocol.JogDirection) -> None:
+        self.send(protocol.cartesian_jog(axis, direction), Origin.JOG)
+
+    def swing(self, joint: int, positive: bool) -> None:
+        self.send(protocol.swing(joint, positive), Origin.JOG)
+
+    def move_joints(self, angles: Mapping[int, float], relative: bool = False) -> None:
+        self.send(protocol.move_joints(angles, relative=relative), Origin.JOG)
+
+    def set_value(self, name: str, value: int) -> None:
+        self.send(protocol.set_value(name, value), Origin.USER)
+
+    def servo(self, on: bool) -> None:
+        self.send(protocol.servo(on))
+
+    def brake_released(self, released: bool) -> None:
+        self.send(protocol.brake_released(released))
+
+    def clear_alarm(self) -> None:
+        self.send(protocol.clear_alarm())
+
+    def clear_position(self) -> None:
+        self.send(protocol.clear_position())
+
+    # --- emergency stop -------------------------------------------------------------------------
+    def emergency_stop(self) -> None:
+        """0x18 where the parameter file enables it (resets the board in every mode), else `0` then 0x10.
+        Everything queued is dropped and running jobs are cancelled."""
+        link = self._link
+        if link is None:
+            return
+        self._jobs.cancel_all()
+        params = self.parameters
+        if params is not None and params.soft_reset_enabled:
+            link.send_urgent(protocol.control(ControlByte.SOFT_RESET), Origin.USER, discard_queued=True)
+        else:
+            link.send_urgent(protocol.control(ControlByte.STOP), Origin.USER, discard_queued=True)
+            link.send_urgent(protocol.control(ControlByte.IDLE), Origin.USER)
+
+    # --- jobs -----------------------------------------------------------------------------------
+    def submit(self, kind: JobKind, work: Callable[[Job], object]) -> Job:
+        return self._jobs.submit(kind, work)
+
+    def progress(self, job: Job, done: int, total: int) -> None:
+        self._jobs.progress(job, done, total)
+
+    def require_link(self) -> Link:
+        link = self._link
+        if link is None or not self._state.is_open:
+            raise JobFailed("not connected")
+        return link
+
+    def ask_mode(self, job: Job, timeout: float = 0.5) -> Mode | None:
+        """Send 0x05 and wait for the answer; None when none came (file mode, or no controller)."""
+        link = self.require_link()
+        mark = self.log.mark()
+        link.send(protocol.control(ControlByte.QUERY), Origin.SYSTEM)
+        reply = self.log.wait_for(lambda m: isinstance(m, ModeReport), mark, timeout, lambda: job.cancelled)
+        job.check_cancelled()
+        return reply.mode if isinstance(reply, ModeReport) else None
+
+    def query(self, name: str, timeout: float = 1.0) -> Job:
+        """`P=NAME`; the job's result is the ValueReply."""
+
+        def work(job: Job) -> ValueReply:
+            link = self.require_link()
+            mark = self.log.mark()
+            link.send(protocol.query(name), Origin.USER)
+            reply = self.log.wait_for(
+                lambda m: isinstance(m, ValueReply) and m.name.upper() == name.upper(),
+                mark,
+                timeout,
+                lambda: job.cancelled,
+            )
+            job.check_cancelled()
+            if not isinstance(reply, ValueReply):
+                raise JobFailed(f"no reply to P={name} within {timeout:g} s")
+            return reply
+
+        return self.submit(JobKind.QUERY, work)
+
+    def teach(self, timeout: float = 5.0) -> Job:
+        """Send `0` and take the teach line; the job's result is the TeachPosition."""
+
+        def work(job: Job) -> TeachPosition:
+            link = self.require_link()
+            mark = self.log.mark()
+            link.send_urgent(protocol.stop_line(), Origin.USER)
+            reply = self.log.wait_for(
+                lambda m: isinstance(m, TeachPosition), mark, timeout, lambda: job.cancelled
+            )
+            job.check_cancelled()
+            if not isinstance(reply, TeachPosition):
+                raise JobFailed(f"no teach position within {timeout:g} s: is the controller in debug mode?")
+            return reply
+
+        return self.submit(JobKind.TEACH, work)
+
+    def set_mode(self, target: Mode) -> Job:
+        from app.device.mode_change import change_mode
+
+        return self.submit(JobKind.MODE_CHANGE, lambda job: change_mode(self, job, target))
+
+    def pause(self) -> None:
+        """Pause run or homing mode (0x30); `resume` continues."""
+        link = self._link
+        if link is not None:
+            link.send_urgent(protocol.control(ControlByte.STOP), Origin.USER)
+
+    def resume(self) -> None:
+        if self._mode in (Mode.RUN, Mode.HOMING):
+            self.send_control(ControlByte(self._mode.value))
+
+    # --- decoder access for file transfers ------------------------------------------------------
+    def expect_raw(self, n: int) -> None:
+        with self._lock:
+            self._decoder.expect_raw(n)
+
+    def end_raw(self) -> None:
+        with self._lock:
+            self._decoder.end_raw()
+
+    def note_mode(self, mode: Mode | None) -> None:
+        """A job that knows the mode without 0x05 (file mode is silent) records it."""
+        self._set_mode(mode)
+
+    def wait_for(
+        self, job: Job, accept: Callable[[Message], bool], since: int, timeout: float
+    ) -> Message | None:
+        reply = self.log.wait_for(accept, since, timeout, lambda: job.cancelled)
+        job.check_cancelled()
+        return reply
+

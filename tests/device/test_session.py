@@ -1,0 +1,175 @@
+"""The session against the simulated controller through sim://: modes, health, jog, teach, transfers."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import pytest
+from session_harness import SimSession, connected_session, wait_until
+
+from app.device import protocol
+from app.device.events import HealthChanged, JobFinished, SessionState, StateChanged
+from app.device.file_transfer import read_back, upload
+from app.device.jobs import JobCancelled, JobFailed
+from app.device.messages import Mode, TeachForm
+from app.device.protocol import JogDirection, Slot
+
+PROGRAM = "G00 J1=10 J2=0 J3=-90 J4=0 J5=-90 J6=0 // 第一点\nG06 T=500\nG00 J1=0\n"
+
+
+@pytest.fixture
+def sim(tmp_path) -> Iterator[SimSession]:
+    bench = connected_session(f"sim://?state={tmp_path}&clock=manual")
+    yield bench
+    bench.session.close()
+
+
+def test_connect_polls_the_mode(sim) -> None:
+    session = sim.session
+    assert session.state is SessionState.ONLINE
+    assert session.mode is Mode.IDLE
+    assert wait_until(lambda: session.health[0] >= 3)
+    assert session.health[1] == 0
+
+
+def test_mode_changes_go_through_idle_and_are_confirmed(sim) -> None:
+    session, events, controller = sim.session, sim.events, sim.controller
+    assert session.set_mode(Mode.DEBUG).result(5) is Mode.DEBUG
+    assert controller.mode is Mode.DEBUG
+    assert session.set_mode(Mode.RUN).result(5) is Mode.RUN
+    sent = events.sent().replace(b"\x05", b"")
+    assert sent.endswith(b"\x14\x10\x13")  # debug, idle, run
+    assert controller.mode is Mode.RUN
+
+
+def test_leaving_run_mode_sends_stop_first(sim) -> None:
+    session, events, controller = sim.session, sim.events, sim.controller
+    session.set_mode(Mode.RUN).result(5)
+    before = len(events.sent())
+    assert session.set_mode(Mode.IDLE).result(10) is Mode.IDLE
+    after = events.sent()[before:].replace(b"\x05", b"")
+    assert after.startswith(b"0") and b"\x10" in after
+    assert controller.mode is Mode.IDLE
+
+
+def test_file_mode_suspends_polling(sim) -> None:
+    session, events, controller = sim.session, sim.events, sim.controller
+    session.set_mode(Mode.FILE).result(5)
+    assert controller.mode is Mode.FILE
+    count = events.sent().count(b"\x05")
+    wait_until(lambda: False, timeout=0.5)
+    assert events.sent().count(b"\x05") == count
+    assert session.state is SessionState.ONLINE
+    session.set_mode(Mode.IDLE).result(5)
+    assert wait_until(lambda: events.sent().count(b"\x05") > count + 2)
+
+
+def test_a_silent_controller_is_reported_not_responding(tmp_path) -> None:
+    bench = connected_session(f"sim://?state={tmp_path}&clock=manual")
+    session, events = bench.session, bench.events
+    try:
+        session.set_mode(Mode.FILE).result(5)
+        session.note_mode(Mode.IDLE)  # pretend we lost track: polls now go unanswered
+        assert wait_until(lambda: session.state is SessionState.NOT_RESPONDING, timeout=3)
+        assert any(e.missed >= 3 for e in events.of(HealthChanged))
+        reasons = [e.reason for e in events.of(StateChanged) if e.state is SessionState.NOT_RESPONDING]
+        assert "unanswered" in reasons[0]
+    finally:
+        session.close()
+
+
+def test_jog_then_stop_then_teach(sim) -> None:
+    session, events, controller = sim.session, sim.events, sim.controller
+    session.set_mode(Mode.DEBUG).result(5)
+    session.jog(2, JogDirection.MINUS)
+    assert wait_until(lambda: b"J2-\r\n" in events.sent())
+    controller.advance(1.0)
+    session.jog_stop(2)
+    assert wait_until(lambda: b"J20\r\n" in events.sent())
+    controller.advance(1.0)
+    taught = session.teach().result(5)
+    assert taught.form is TeachForm.JOINT
+    assert taught.values[1] < -1.0  # J2 moved in the minus direction
+    assert taught.values[0] == 0.0 and taught.values[2] == -90.0
+    assert abs(taught.values[1] - controller.joints_deg[1]) < 1e-3
+
+
+def test_query_returns_the_value(sim) -> None:
+    session = sim.session
+    session.set_mode(Mode.DEBUG).result(5)
+    session.set_value("VE", 20000)
+    reply = session.query("VE").result(5)
+    assert reply.number == 20000
+
+
+def test_upload_is_verified_by_read_back(sim) -> None:
+    session, controller = sim.session, sim.controller
+    result = upload(session, Slot.run(5), "pick", PROGRAM).result(10)
+    assert result.verified
+    body = protocol.upload_body(PROGRAM, "gbk")
+    assert controller.slot(Slot.run(5)).body == body
+    assert read_back(session, Slot.run(5), 10_000).result(10) == body
+    assert wait_until(lambda: session.mode is Mode.IDLE)
+
+
+def test_upload_to_ini_applies_the_parameters(sim) -> None:
+    from app.robot.params.document import vendor_document
+
+    session, controller = sim.session, sim.controller
+    doc = vendor_document()
+    doc.set("_sLp1", "45")
+    upload(session, Slot.parameters(), "Parameter.ini", doc.body_bytes()).result(10)
+    assert controller.parameters.limit(2).positive == 45
+
+
+def test_cancelled_upload_leaves_the_slot_as_it_was(tmp_path) -> None:
+    bench = connected_session(f"sim://?state={tmp_path}&clock=manual&line_rate=1")
+    session, events, controller = bench.session, bench.events, bench.controller
+    try:
+        upload(session, Slot.run(7), "old", "G06 T=1\n").result(10)
+        old = controller.slot(Slot.run(7)).body
+        job = upload(session, Slot.run(7), "new", "G06 T=2 // " + "x" * 20_000 + "\n")
+        assert wait_until(lambda: any(e.kind.value == "upload" for e in events.of(JobFinished)) or
+                          len(events.sent()) > 3000)
+        job.cancel()
+        with pytest.raises(JobCancelled):
+            job.result(10)
+        controller.advance(3.0)  # the controller drops the incomplete body after 2 s
+        assert controller.slot(Slot.run(7)).body == old
+    finally:
+        session.close()
+
+
+def test_unplugged_mid_upload_is_lost_and_the_slot_is_intact(tmp_path) -> None:
+    bench = connected_session(f"sim://?state={tmp_path}&clock=manual")
+    session = bench.session
+    try:
+        upload(session, Slot.run(3), "old", "G06 T=1\n").result(10)
+        session.close()
+        session = connected_session(f"sim://?state={tmp_path}&clock=manual&disconnect_after=400").session
+        job = upload(session, Slot.run(3), "new", "G06 T=2 // " + "y" * 2000 + "\n")
+        with pytest.raises((JobFailed, JobCancelled)):
+            job.result(10)
+        assert wait_until(lambda: session.state is SessionState.LOST)
+        session.close()
+        bench = connected_session(f"sim://?state={tmp_path}&clock=manual")
+        session, controller = bench.session, bench.controller
+        assert controller.slot(Slot.run(3)).body == protocol.upload_body("G06 T=1\n", "gbk")
+    finally:
+        session.close()
+
+
+def test_emergency_stop_goes_ahead_of_a_queued_upload(tmp_path) -> None:
+    bench = connected_session(f"sim://?state={tmp_path}&clock=manual&line_rate=1")
+    session, events = bench.session, bench.events
+    try:
+        session.set_mode(Mode.DEBUG).result(5)
+        session.jog(1, JogDirection.PLUS)
+        upload(session, Slot.run(9), "big", "G06 T=1 // " + "z" * 30_000 + "\n")
+        assert wait_until(lambda: b"WR=T_9" in events.sent())
+        session.emergency_stop()
+        assert wait_until(lambda: b"\x18" in events.sent())
+        sent = events.sent()
+        assert sent.index(b"\x18") < sent.index(b"WR=T_9") + 30_000  # long before the body's end
+    finally:
+        session.close()
