@@ -1,0 +1,77 @@
+"""The composition root of the GUI: settings, session, bridge, translations and the main window."""
+
+from __future__ import annotations
+
+import sys
+from importlib.resources import as_file
+from pathlib import Path
+from urllib.parse import quote
+
+import platformdirs
+from PySide6.QtCore import QCoreApplication, QLocale, Qt, QTranslator
+from PySide6.QtWidgets import QApplication
+
+from app import __version__
+from app.device.session import Session
+from app.resources import resource
+from app.robot.params.document import vendor_parameters
+from app.ui.main_window import MainWindow
+from app.ui.session_bridge import SessionBridge
+
+APP_NAME = "RobotAnno Studio"
+ORGANISATION = "RobotAnno"
+
+
+def simulator_url(state_dir: Path) -> str:
+    """The built-in simulated controller, keeping its slots and parameters in the user's data folder."""
+    return f"sim://?state={quote(str(state_dir))}"
+
+
+def install_translator(app: QApplication, lang: str | None) -> QTranslator | None:
+    """Chinese from the shipped .qm where the system (or --lang) asks for it; English is the source."""
+    name = lang or QLocale.system().name()
+    if not name.lower().startswith("zh"):
+        return None
+    translator = QTranslator(app)
+    with as_file(resource("translations/robotanno_zh_CN.qm")) as qm:
+        if not translator.load(str(qm)):
+            return None
+    app.installTranslator(translator)
+    return translator
+
+
+def create_application(argv: list[str]) -> QApplication:
+    # Several GL views in one process need shared contexts, set before the QApplication exists.
+    QCoreApplication.setAttribute(Qt.ApplicationAttribute.AA_ShareOpenGLContexts)
+    app = QApplication.instance() or QApplication(argv)
+    app.setApplicationName(APP_NAME)
+    app.setOrganizationName(ORGANISATION)
+    app.setApplicationVersion(__version__)
+    return app  # type: ignore[return-value]
+
+
+def build_window(connect: str | None = None) -> tuple[MainWindow, Session]:
+    """Session, bridge and window, wired; connects at once where `connect` names a URL."""
+    bridge = SessionBridge()
+    session = Session(bridge.post, parameters=vendor_parameters())
+    state = Path(platformdirs.user_data_dir(APP_NAME, ORGANISATION)) / "simulator"
+    state.mkdir(parents=True, exist_ok=True)
+    sim_url = simulator_url(state)
+    window = MainWindow(session, bridge, sim_url)
+    bridge.setParent(window)
+    if connect:
+        url = sim_url if connect.rstrip("/") in ("sim:", "sim") else connect
+        window.status.show_port(url)
+        session.connect(url)
+    return window, session
+
+
+def run_gui(connect: str | None = None, lang: str | None = None) -> int:
+    app = create_application(sys.argv)
+    install_translator(app, lang)
+    window, session = build_window(connect)
+    window.show()
+    try:
+        return app.exec()
+    finally:
+        session.close()
