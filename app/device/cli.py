@@ -112,13 +112,17 @@ class _Server(Protocol):
 
 
 def run_ports(args: argparse.Namespace) -> int:
-    from serial.tools import list_ports
+    """One port a line: device, readable description, USB vendor:product, serial number."""
+    from app.device.ports import list_serial_ports, simulator_port
 
-    ports = sorted(list_ports.comports(), key=lambda p: p.device)
-    if not ports:
-        print("no serial ports found")
-        return 0
+    ports = list_serial_ports()
     for p in ports:
-        vid_pid = f"{p.vid:04X}:{p.pid:04X}" if p.vid is not None and p.pid is not None else "-"
-        print(f"{p.device}\t{p.description or '-'}\t{vid_pid}\t{p.serial_number or '-'}")
+        ident = p.identity
+        vid_pid = f"{ident.vid:04X}:{ident.pid:04X}" if ident else "-"
+        serial_number = ident.serial_number if ident and ident.serial_number else "-"
+        print(f"{p.device}\t{p.description}\t{vid_pid}\t{serial_number}")
+    sim = simulator_port()
+    print(f"{sim.device}\t{sim.description}\t-\t-")
+    if not ports:
+        print("no serial ports found", file=sys.stderr)
     return 0

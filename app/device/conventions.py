@@ -40,6 +40,9 @@ FILE_TIMEOUT_S = 2.0  # a header or body that stops arriving this long is droppe
 RUN_SLOTS = range(0, 121)  # T_0 … T_120
 
 
+_LENGTH_NAME = re.compile(r"[HD][0-9]")  # H0 D1 H2 D3 H4 H5 D6: mm, three decimals
+
+
 def _num(value: float) -> str:
     text = f"{value:.{TEACH_DECIMALS}f}"
     return "0.000" if text == "-0.000" else text
@@ -60,7 +63,7 @@ def format_value(name: str, value: float | int | str) -> str:
     """Reply to `P=NAME`: pulses and counts as integers, lengths with three decimals."""
     if isinstance(value, str):
         return f"{name}={value}"
-    if isinstance(value, int) or (float(value).is_integer() and name[:1] not in ("H", "D")):
+    if isinstance(value, int) or (float(value).is_integer() and not _LENGTH_NAME.fullmatch(name)):
         return f"{name}={int(value)}"
     return f"{name}={_num(float(value))}"
 

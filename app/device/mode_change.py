@@ -33,7 +33,7 @@ def change_mode(session: Session, job: Job, target: Mode) -> Mode:
         return Mode.IDLE
     link = session.require_link()
     if target is Mode.FILE:
-        session.suspend_polling()
+        session.suspend_polling(job)
         link.send(protocol.control(ControlByte.FILE), Origin.USER)
         if session.ask_mode(job, _FILE_SILENCE_S) is not None:  # file mode is silent to 0x05
             session.resume_polling()

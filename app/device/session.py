@@ -106,6 +106,7 @@ class Session:
         self._answered = 0
         self._missed = 0
         self._poll_outstanding = False
+        self._queries_unanswered = 0  # 0x05 sent (by the poller or a job) and not yet answered
         self._poll_suspended = 0  # jobs that need the line quiet (file mode)
         self._stop = threading.Event()
         self._jobs = JobRunner(self._emit)
@@ -183,7 +184,7 @@ class Session:
             self._poll_suspended = 0
             self._mode = None
         self._set_state(SessionState.ONLINE)
-        self._send_poll()
+        self._send_query(Origin.POLL)
 
     def disconnect(self) -> None:
         """Close the port (a hold-jog is stopped first by the caller's stop; see jog_stop_all)."""
@@ -226,6 +227,7 @@ class Session:
             if isinstance(message, ModeReport):
                 with self._lock:
                     self._poll_outstanding = False
+                    self._queries_unanswered = max(0, self._queries_unanswered - 1)
                     self._answered += 1
                     changed_health = self._missed != 0
                     self._missed = 0
@@ -246,10 +248,12 @@ class Session:
             and self._poll_suspended == 0
         )
 
-    def _send_poll(self) -> None:
+    def _send_query(self, origin: Origin) -> None:
         link = self._link
         if link is not None:
-            link.send(protocol.control(ControlByte.QUERY), Origin.POLL)
+            with self._lock:
+                self._queries_unanswered += 1
+            link.send(protocol.control(ControlByte.QUERY), origin)
 
     def _poll_loop(self) -> None:
         period = 1.0 / self._options.poll_hz
@@ -263,18 +267,25 @@ class Session:
                 else:
                     missed = -1
                 self._poll_outstanding = True
+                self._send_query(Origin.POLL)  # under the lock: a poll never slips out after suspend_polling
             if missed >= 0:
                 self._emit(HealthChanged(self._answered, missed))
                 if missed >= conventions.UNANSWERED_POLLS_LIMIT and self._state is SessionState.ONLINE:
                     self._set_state(
                         SessionState.NOT_RESPONDING, f"{missed} polls unanswered: is the controller on?"
                     )
-            self._send_poll()
 
-    def suspend_polling(self) -> None:
+    def suspend_polling(self, job: Job, settle: float = 0.5) -> None:
+        """No more polls; returns once every 0x05 sent is answered (or `settle` s have passed), so that
+        a mode report arriving afterwards answers a query of the caller's own."""
         with self._lock:
             self._poll_suspended += 1
+        deadline = time.monotonic() + settle
+        while self._queries_unanswered and time.monotonic() < deadline:
+            self.wait_for(job, _is_mode_report, self.log.mark(), 0.05)
+        with self._lock:
             self._poll_outstanding = False
+            self._queries_unanswered = 0  # a reply lost on the line must not hold up the next wait
 
     def resume_polling(self) -> None:
         with self._lock:
@@ -361,13 +372,23 @@ class Session:
         return link
 
     def ask_mode(self, job: Job, timeout: float = 0.5) -> Mode | None:
-        """Send 0x05 and wait for the answer; None when none came (file mode, or no controller)."""
-        link = self.require_link()
+        """Send 0x05 and wait for its answer; None when none came (file mode, or no controller).
+        Answers to earlier queries still on the line are passed over: the last one counts."""
+        self.require_link()
         mark = self.log.mark()
-        link.send(protocol.control(ControlByte.QUERY), Origin.SYSTEM)
-        reply = self.log.wait_for(lambda m: isinstance(m, ModeReport), mark, timeout, lambda: job.cancelled)
-        job.check_cancelled()
-        return reply.mode if isinstance(reply, ModeReport) else None
+        self._send_query(Origin.SYSTEM)
+        deadline = time.monotonic() + timeout
+        latest: ModeReport | None = None
+        while True:
+            remaining = deadline - time.monotonic()
+            if remaining <= 0 or self.wait_for(job, _is_mode_report, mark, remaining) is None:
+                return latest.mode if latest is not None else None
+            for seq, message in self.log.since(mark):
+                mark = seq
+                if isinstance(message, ModeReport):
+                    latest = message
+            if self._queries_unanswered == 0 and latest is not None:
+                return latest.mode
 
     def query(self, name: str, timeout: float = 1.0) -> Job:
         """`P=NAME`; the job's result is the ValueReply."""
@@ -441,3 +462,6 @@ class Session:
         job.check_cancelled()
         return reply
 
+
+def _is_mode_report(message: Message) -> bool:
+    return isinstance(message, ModeReport)

@@ -152,8 +152,7 @@ class Machine:
         s, dh = self.settings, self.params.dh
         if name in ("VE", "AC", "DE"):
             speed = {"VE": s.ve, "AC": s.ac, "DE": s.de}[name]
-            # format_value takes names beginning with D for lengths (D1…D6): give it DE as an integer
-            return conventions.format_value(name, int(speed) if float(speed).is_integer() else speed)
+            return conventions.format_value(name, speed)
         if name.startswith("CYCP"):
             return conventions.format_value(name, self.params.pulses_per_rev[int(name[4]) - 1])
         if name.startswith("J"):

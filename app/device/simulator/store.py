@@ -40,24 +40,7 @@ class StateStore(Protocol):
 def parameter_values(params: RobotParameters) -> dict[str, str]:
     """The listed keys with the values in force (a file read with unreadable keys keeps older values,
     so the stored INI body alone does not say what is in force)."""
-    dh = params.dh
-    values: dict[str, float | int] = {
-        "_h0": dh.h0, "_d1": dh.d1, "_h2": dh.h2, "_d3": dh.d3, "_h4": dh.h4, "_h5": dh.h5, "_d6": dh.d6,
-        "_ac": params.ac, "_de": params.de, "_vpp": params.vpp, "_vp": params.vp, "_pve": params.pve,
-        "_getCodeMode": params.get_code_mode, "_runCodeMode": params.run_code_mode,
-        "_prmTPUL": params.prm_tpul, "_prmVLIM": params.prm_vlim,
-        "_iIRQ": params.iirq, "_sIRQ": params.sirq, "_flagSoftRst": params.flag_soft_rst,
-        "_brkMotorEn": params.brk_motor_en,
-    }  # fmt: skip
-    for i in range(JOINTS):
-        values[f"_dir{i + 1}"] = params.directions[i]
-        values[f"_j{i + 1}pul"] = params.pulses_per_rev[i]
-        values[f"_rePosJ{i + 1}"] = params.power_on_angles[i]
-        values[f"_sLn{i}"] = params.limits[i].negative
-        values[f"_sLp{i}"] = params.limits[i].positive
-    out = {k: repr(v) for k, v in values.items()}
-    out.update(params.extra)
-    return out
+    return params.values()
 
 
 class MemoryStore:

@@ -208,6 +208,12 @@ class RobotParameters:
             extra={k: v for k, v in values.items() if k not in listed},
         )
 
+    def values(self) -> dict[str, str]:
+        """Every key with the value in force, as text `from_values` reads back (the inverse of it)."""
+        out = {spec.key: repr(self._raw(spec.key)) for spec in LISTED_KEYS}
+        out.update(self.extra)
+        return out
+
     def _raw(self, key: str) -> float:
         """The value of a listed key as a number (used when a new file leaves a key unreadable)."""
         table: dict[str, float] = {
