@@ -47,6 +47,7 @@ def create_application(argv: list[str]) -> QApplication:
     app.setApplicationName(APP_NAME)
     app.setOrganizationName(ORGANISATION)
     app.setApplicationVersion(__version__)
+    app.setStyle("Fusion")  # the same look on every Windows PC and in our screenshots
     return app  # type: ignore[return-value]
 
 
@@ -60,8 +61,9 @@ def build_window(connect: str | None = None) -> tuple[MainWindow, Session]:
     window = MainWindow(session, bridge, sim_url)
     bridge.setParent(window)
     if connect:
+        is_sim = connect.startswith("sim:")
         url = sim_url if connect.rstrip("/") in ("sim:", "sim") else connect
-        window.status.show_port(url)
+        window.status.show_port(window.connect_bar.ports.itemText(0) if is_sim else url)
         session.connect(url)
     return window, session
 

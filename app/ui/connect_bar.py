@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-import threading
+from concurrent.futures import Future, ThreadPoolExecutor
 
-from PySide6.QtCore import QObject, Signal, Slot
+from PySide6.QtCore import QObject, QTimer, Signal, Slot
 from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QPushButton, QWidget
 
 from app.device import conventions
@@ -13,19 +13,38 @@ from app.device.ports import PortInfo, list_serial_ports, simulator_port
 
 class PortScanner(QObject):
     """Lists serial ports on a worker thread (it can take a while on Windows); `found` fires on the GUI
-    thread."""
+    thread. The thread only fills a future, which a timer of this object collects: nothing is emitted from
+    the thread, so closing the window while a scan runs is harmless."""
 
     found = Signal(list)  # list[PortInfo]
 
-    def scan(self) -> None:
-        threading.Thread(target=self._scan, name="port-scan", daemon=True).start()
+    def __init__(self, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="port-scan")
+        self._pending: Future[list[PortInfo]] | None = None
+        self._timer = QTimer(self)
+        self._timer.setInterval(50)
+        self._timer.timeout.connect(self._collect)
 
-    def _scan(self) -> None:
-        try:
-            ports = list_serial_ports()
-        except OSError:
-            ports = []
+    def scan(self) -> None:
+        if self._pending is None:
+            self._pending = self._pool.submit(_list_ports)
+            self._timer.start()
+
+    @Slot()
+    def _collect(self) -> None:
+        if self._pending is None or not self._pending.done():
+            return
+        ports, self._pending = self._pending.result(), None
+        self._timer.stop()
         self.found.emit(ports)
+
+
+def _list_ports() -> list[PortInfo]:
+    try:
+        return list_serial_ports()
+    except OSError:
+        return []
 
 
 class ConnectBar(QWidget):

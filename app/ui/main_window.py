@@ -10,8 +10,8 @@ from app.device.messages import Mode
 from app.device.session import Session
 from app.ui.connect_bar import ConnectBar
 from app.ui.connection_status import ConnectionStatus
+from app.ui.device_panel import DevicePanel
 from app.ui.session_bridge import SessionBridge
-from app.widgets.mode_buttons import ModeButtons
 
 
 class MainWindow(QMainWindow):
@@ -32,10 +32,11 @@ class MainWindow(QMainWindow):
         self.program_text.setPlaceholderText(self.tr("Program"))
         self.setCentralWidget(self.program_text)
 
-        self.mode_buttons = ModeButtons(self)
+        self.device_panel = DevicePanel(self)
+        self.mode_buttons = self.device_panel.mode_buttons
         self.mode_buttons.set_available(False)
         left = Qt.DockWidgetArea.LeftDockWidgetArea
-        self._add_dock(self.tr("Device"), "device_dock", self.mode_buttons, left)
+        self._add_dock(self.tr("Device"), "device_dock", self.device_panel, left)
 
         self.status = ConnectionStatus(self)
         self.statusBar().addPermanentWidget(self.status)

@@ -35,12 +35,15 @@ class ModeButtons(QWidget):
         for index, mode in enumerate(Mode):
             button = QPushButton(mode_name(mode), self)
             button.setCheckable(True)
+            button.setMinimumHeight(36)
             button.setObjectName(f"mode_{mode.name.lower()}")
             tip = self.tr("Switch the controller to this mode (0x{byte})")
             button.setToolTip(tip.format(byte=f"{mode.value:02X}"))
             self._group.addButton(button, mode.value)
             self._buttons[mode] = button
             layout.addWidget(button, index // 3, index % 3)
+        # The mode the controller reports stands out: that is what a technician checks before a jog.
+        self.setStyleSheet("QPushButton:checked { background: #2e7d32; color: white; font-weight: bold; }")
         self._group.idClicked.connect(self._on_clicked)
         self._shown: Mode | None = None
         self.show_mode(None)
