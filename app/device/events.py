@@ -7,6 +7,7 @@ from enum import Enum
 
 from app.device.link import Traffic
 from app.device.messages import Message, Mode
+from app.device.positions import JointPositions
 
 
 class SessionState(Enum):
@@ -39,6 +40,7 @@ TRANSITIONS: dict[SessionState, frozenset[SessionState]] = {
 
 class JobKind(Enum):
     CONNECT = "connect"
+    RECONNECT = "reconnect"
     MODE_CHANGE = "mode change"
     UPLOAD = "upload"
     READ_BACK = "read back"
@@ -69,6 +71,11 @@ class MessageReceived:
 
 
 @dataclass(frozen=True, slots=True)
+class PositionChanged:
+    positions: JointPositions
+
+
+@dataclass(frozen=True, slots=True)
 class TrafficPassed:
     traffic: Traffic
 
@@ -90,5 +97,12 @@ class JobFinished:
 
 
 SessionEvent = (
-    StateChanged | ModeChanged | HealthChanged | MessageReceived | TrafficPassed | JobProgress | JobFinished
+    StateChanged
+    | ModeChanged
+    | HealthChanged
+    | MessageReceived
+    | PositionChanged
+    | TrafficPassed
+    | JobProgress
+    | JobFinished
 )

@@ -14,6 +14,8 @@ from collections import deque
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
+import serial
+
 from app.device import conventions, protocol
 from app.device.decoder import Decoder
 from app.device.events import (
@@ -22,14 +24,16 @@ from app.device.events import (
     JobKind,
     MessageReceived,
     ModeChanged,
+    PositionChanged,
     SessionEvent,
     SessionState,
     StateChanged,
     TrafficPassed,
 )
 from app.device.jobs import Job, JobFailed, JobRunner
-from app.device.link import Link, LinkError, Origin, Traffic
+from app.device.link import Link, LinkError, Origin, Traffic, open_serial
 from app.device.messages import ControlByte, Message, Mode, ModeReport, TeachPosition, ValueReply
+from app.device.positions import POSITION_QUERY_NAMES, JointPositions, PositionTracker
 from app.robot.kinematics.base import CartesianAxis
 from app.robot.params.model import RobotParameters
 
@@ -37,6 +41,7 @@ from app.robot.params.model import RobotParameters
 @dataclass(frozen=True, slots=True)
 class SessionOptions:
     poll_hz: float = conventions.POLL_HZ_DEFAULT
+    position_hz: float = 10.0  # `P=J#` while position polling is on (jogging)
     encoding: str = conventions.WIRE_ENCODING_DEFAULT
 
 
@@ -108,6 +113,9 @@ class Session:
         self._poll_outstanding = False
         self._queries_unanswered = 0  # 0x05 sent (by the poller or a job) and not yet answered
         self._poll_suspended = 0  # jobs that need the line quiet (file mode)
+        self._positions = PositionTracker()
+        self._position_polling = False
+        self._port: serial.SerialBase | None = None  # kept after a loss, to reopen the same adapter
         self._stop = threading.Event()
         self._jobs = JobRunner(self._emit)
         self._poller = threading.Thread(target=self._poll_loop, name="session-poller", daemon=True)
@@ -171,18 +179,43 @@ class Session:
 
     def _open(self, url: str) -> None:
         try:
-            link = Link.open(
-                url, on_receive=self._on_bytes, on_lost=self._on_lost, on_traffic=self._on_traffic
-            )
+            port = open_serial(url)
         except LinkError as exc:
             self._set_state(SessionState.DISCONNECTED, str(exc))
             raise JobFailed(str(exc)) from exc
+        self._start_link(port)
+
+    def reconnect(self, device: str | None = None) -> Job:
+        """After a loss: reopen the same adapter (under a new name where Windows renumbered it).
+        Fails, and stays lost, while it is not back."""
+
+        def work(job: Job) -> None:
+            port = self._port
+            if port is None or self._state is not SessionState.LOST:
+                raise JobFailed("nothing to reconnect")
+            try:
+                if device is not None and device != port.port:
+                    port.port = device
+                port.open()
+            except (serial.SerialException, OSError, ValueError) as exc:
+                raise JobFailed(f"{port.port} is not back yet: {exc}") from exc
+            self._set_state(SessionState.CONNECTING)
+            self._start_link(port)
+
+        return self._jobs.submit(JobKind.RECONNECT, work)
+
+    def _start_link(self, port: serial.SerialBase) -> None:
+        link = Link(port, on_receive=self._on_bytes, on_lost=self._on_lost, on_traffic=self._on_traffic)
         with self._lock:
+            self._port = port
             self._link = link
             self._answered = self._missed = 0
             self._poll_outstanding = False
             self._poll_suspended = 0
+            self._queries_unanswered = 0
             self._mode = None
+            self._decoder = Decoder(self._encoding)
+        self._positions.forget()
         self._set_state(SessionState.ONLINE)
         self._send_query(Origin.POLL)
 
@@ -191,6 +224,7 @@ class Session:
         self._jobs.cancel_all()
         with self._lock:
             self._close_link("disconnected")
+            self._port = None
             if self._state is not SessionState.DISCONNECTED:
                 self._set_state(SessionState.DISCONNECTED)
 
@@ -236,8 +270,11 @@ class Session:
                     self._set_state(SessionState.ONLINE)
                 if changed_health or self._answered % 4 == 1:
                     self._emit(HealthChanged(self._answered, self._missed))
+            positions = self._positions.update(message, time.monotonic(), self.parameters)
             self.log.add(message)
             self._emit(MessageReceived(message))
+            if positions is not None:
+                self._emit(PositionChanged(positions))
 
     # --- polling --------------------------------------------------------------------------------
     def _polling_active(self) -> bool:
@@ -256,24 +293,53 @@ class Session:
             link.send(protocol.control(ControlByte.QUERY), origin)
 
     def _poll_loop(self) -> None:
-        period = 1.0 / self._options.poll_hz
-        while not self._stop.wait(period):
-            with self._lock:
-                if not self._polling_active():
-                    continue
-                if self._poll_outstanding:
-                    self._missed += 1
-                    missed = self._missed
-                else:
-                    missed = -1
-                self._poll_outstanding = True
-                self._send_query(Origin.POLL)  # under the lock: a poll never slips out after suspend_polling
-            if missed >= 0:
-                self._emit(HealthChanged(self._answered, missed))
-                if missed >= conventions.UNANSWERED_POLLS_LIMIT and self._state is SessionState.ONLINE:
-                    self._set_state(
-                        SessionState.NOT_RESPONDING, f"{missed} polls unanswered: is the controller on?"
-                    )
+        mode_period = 1.0 / self._options.poll_hz
+        position_period = 1.0 / self._options.position_hz
+        next_mode = next_position = time.monotonic()
+        tick = min(mode_period, position_period, 0.025)
+        while not self._stop.wait(tick):
+            now = time.monotonic()
+            if now >= next_position:
+                next_position = now + position_period
+                self._poll_positions()
+            if now >= next_mode:
+                next_mode = now + mode_period
+                self._poll_mode()
+
+    def _poll_mode(self) -> None:
+        with self._lock:
+            if not self._polling_active():
+                return
+            if self._poll_outstanding:
+                self._missed += 1
+                missed = self._missed
+            else:
+                missed = -1
+            self._poll_outstanding = True
+            self._send_query(Origin.POLL)  # under the lock: a poll never slips out after suspend_polling
+        if missed >= 0:
+            self._emit(HealthChanged(self._answered, missed))
+            if missed >= conventions.UNANSWERED_POLLS_LIMIT and self._state is SessionState.ONLINE:
+                self._set_state(
+                    SessionState.NOT_RESPONDING, f"{missed} polls unanswered: is the controller on?"
+                )
+
+    def _poll_positions(self) -> None:
+        with self._lock:
+            if not (self._position_polling and self._polling_active() and self._mode is Mode.DEBUG):
+                return
+            link = self._link
+        if link is not None:
+            queries = b"".join(protocol.query(name) for name in POSITION_QUERY_NAMES)
+            link.send(queries, Origin.POLL)
+
+    def poll_positions(self, on: bool) -> None:
+        """`P=J1` … `P=J6` at `position_hz` while on and in debug mode (for jogging near limits)."""
+        self._position_polling = on
+
+    @property
+    def positions(self) -> JointPositions:
+        return self._positions.current()
 
     def suspend_polling(self, job: Job, settle: float = 0.5) -> None:
         """No more polls; returns once every 0x05 sent is answered (or `settle` s have passed), so that

@@ -173,3 +173,39 @@ def test_emergency_stop_goes_ahead_of_a_queued_upload(tmp_path) -> None:
         assert sent.index(b"\x18") < sent.index(b"WR=T_9") + 30_000  # long before the body's end
     finally:
         session.close()
+
+
+def test_a_pulled_cable_is_lost_and_the_same_adapter_reconnects(sim) -> None:
+    session = sim.session
+    port = session.link.port
+    port.cable.unplug()
+    assert wait_until(lambda: session.state is SessionState.LOST)
+    assert session.mode is None
+    session.jog(1, JogDirection.PLUS)  # no exception: sends are dropped while lost
+    with pytest.raises(JobFailed, match="not back"):
+        session.reconnect().result(5)
+    assert session.state is SessionState.LOST
+    port.cable.replug()
+    session.reconnect().result(5)
+    assert wait_until(lambda: session.mode is Mode.IDLE)
+    assert session.state is SessionState.ONLINE
+
+
+def test_positions_are_polled_while_jogging(sim) -> None:
+    from app.device.events import PositionChanged
+
+    session, events, controller = sim.session, sim.events, sim.controller
+    session.set_mode(Mode.DEBUG).result(5)
+    session.poll_positions(True)
+    assert wait_until(lambda: session.positions.complete)
+    start = session.positions.pulses[0]
+    session.jog(1, JogDirection.PLUS)
+    assert wait_until(lambda: b"J1+\r\n" in events.sent())
+    controller.advance(0.5)
+    assert wait_until(lambda: (session.positions.pulses[0] or 0) > start)
+    assert session.positions.pulses[0] == round(controller.joints_pulses[0])
+    assert events.of(PositionChanged)
+    session.poll_positions(False)
+    count = events.sent().count(b"P=J1")
+    wait_until(lambda: False, timeout=0.3)
+    assert events.sent().count(b"P=J1") <= count + 1
