@@ -10,6 +10,7 @@ from app.device.events import (
     JobProgress,
     MessageReceived,
     ModeChanged,
+    PositionChanged,
     SessionEvent,
     StateChanged,
     TrafficPassed,
@@ -23,6 +24,7 @@ class SessionBridge(QObject):
     mode_changed = Signal(object)  # Mode | None
     health_changed = Signal(int, int)  # answered, missed in a row
     message_received = Signal(object)  # a decoded Message
+    positions_changed = Signal(object)  # JointPositions
     traffic = Signal(object)  # Traffic
     job_progress = Signal(object)  # JobProgress
     job_finished = Signal(object)  # JobFinished
@@ -49,6 +51,8 @@ class SessionBridge(QObject):
                 self.health_changed.emit(answered, missed)
             case MessageReceived(message=message):
                 self.message_received.emit(message)
+            case PositionChanged(positions=positions):
+                self.positions_changed.emit(positions)
             case TrafficPassed(traffic=traffic):
                 self.traffic.emit(traffic)
             case JobProgress():
