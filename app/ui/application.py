@@ -12,11 +12,16 @@ from PySide6.QtCore import QCoreApplication, QLocale, Qt, QTranslator
 from PySide6.QtWidgets import QApplication
 
 from app import __version__
+from app.device.ports import PortInfo
 from app.device.session import Session
 from app.resources import resource
 from app.robot.params.document import vendor_parameters
+from app.ui import settings as keys
+from app.ui.context import StudioContext
 from app.ui.main_window import MainWindow
+from app.ui.robot_model import RobotModel
 from app.ui.session_bridge import SessionBridge
+from app.ui.settings import Settings
 
 APP_NAME = "RobotAnno Studio"
 ORGANISATION = "RobotAnno"
@@ -51,29 +56,46 @@ def create_application(argv: list[str]) -> QApplication:
     return app  # type: ignore[return-value]
 
 
-def build_window(connect: str | None = None) -> tuple[MainWindow, Session]:
-    """Session, bridge and window, wired; connects at once where `connect` names a URL."""
+def build_context(settings: Settings | None = None) -> StudioContext:
+    """Settings, session and its bridge, and the robot model from the vendor's parameter file."""
+    params = vendor_parameters()
     bridge = SessionBridge()
-    session = Session(bridge.post, parameters=vendor_parameters())
+    session = Session(bridge.post, parameters=params)
+    robot = RobotModel(params)
+
+    def share_parameters() -> None:  # the session picks its emergency stop by them
+        session.parameters = robot.parameters
+
+    robot.changed.connect(share_parameters)
+    return StudioContext(session, bridge, settings or Settings(), robot)
+
+
+def build_window(context: StudioContext, connect: str | None = None) -> MainWindow:
+    """The window for a context; connects at once where `connect` names a URL (`sim://`: the built-in
+    simulated controller with its state in the user's data folder)."""
     state = Path(platformdirs.user_data_dir(APP_NAME, ORGANISATION)) / "simulator"
     state.mkdir(parents=True, exist_ok=True)
     sim_url = simulator_url(state)
-    window = MainWindow(session, bridge, sim_url)
-    bridge.setParent(window)
+    window = MainWindow(context, sim_url)
+    context.bridge.setParent(window)
+    context.robot.setParent(window)
     if connect:
-        is_sim = connect.startswith("sim:")
-        url = sim_url if connect.rstrip("/") in ("sim:", "sim") else connect
-        window.status.show_port(window.connect_bar.ports.itemText(0) if is_sim else url)
-        session.connect(url)
-    return window, session
+        offered = window.connect_bar.offered()
+        if connect.rstrip("/") in ("sim:", "sim"):
+            port = offered[0]
+        else:
+            port = next((p for p in offered if p.device == connect), PortInfo(connect, connect))
+        window.connection.connect_port(port, context.settings.get(keys.ENCODING))
+    return window
 
 
 def run_gui(connect: str | None = None, lang: str | None = None) -> int:
     app = create_application(sys.argv)
     install_translator(app, lang)
-    window, session = build_window(connect)
+    context = build_context()
+    window = build_window(context, connect)
     window.show()
     try:
         return app.exec()
     finally:
-        session.close()
+        context.session.close()

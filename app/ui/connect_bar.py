@@ -2,60 +2,25 @@
 
 from __future__ import annotations
 
-from concurrent.futures import Future, ThreadPoolExecutor
-
-from PySide6.QtCore import QObject, QTimer, Signal, Slot
+from PySide6.QtCore import Signal, Slot
 from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QPushButton, QWidget
 
 from app.device import conventions
-from app.device.ports import PortInfo, list_serial_ports, simulator_port
-
-
-class PortScanner(QObject):
-    """Lists serial ports on a worker thread (it can take a while on Windows); `found` fires on the GUI
-    thread. The thread only fills a future, which a timer of this object collects: nothing is emitted from
-    the thread, so closing the window while a scan runs is harmless."""
-
-    found = Signal(list)  # list[PortInfo]
-
-    def __init__(self, parent: QObject | None = None) -> None:
-        super().__init__(parent)
-        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="port-scan")
-        self._pending: Future[list[PortInfo]] | None = None
-        self._timer = QTimer(self)
-        self._timer.setInterval(50)
-        self._timer.timeout.connect(self._collect)
-
-    def scan(self) -> None:
-        if self._pending is None:
-            self._pending = self._pool.submit(_list_ports)
-            self._timer.start()
-
-    @Slot()
-    def _collect(self) -> None:
-        if self._pending is None or not self._pending.done():
-            return
-        ports, self._pending = self._pending.result(), None
-        self._timer.stop()
-        self.found.emit(ports)
-
-
-def _list_ports() -> list[PortInfo]:
-    try:
-        return list_serial_ports()
-    except OSError:
-        return []
+from app.device.ports import PortIdentity, PortInfo, find_by_identity
+from app.ui.port_scanner import PortScanner
 
 
 class ConnectBar(QWidget):
-    """Asks to connect (`connect_requested(url, encoding)`) or disconnect; shows what is offered."""
+    """Asks to connect (`connect_requested(PortInfo, encoding)`) or disconnect; shows what is offered."""
 
-    connect_requested = Signal(str, str)
+    connect_requested = Signal(object, str)
     disconnect_requested = Signal()
 
     def __init__(self, simulator_url: str, parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        self._simulator_url = simulator_url
+        self._simulator = PortInfo(simulator_url, self.tr("Simulated controller"))
+        self._offered: list[PortInfo] = []
+        self._wanted: tuple[str, PortIdentity | None] | None = None
         self.ports = QComboBox(self)
         self.ports.setObjectName("ports")
         self.ports.setMinimumContentsLength(28)
@@ -77,27 +42,47 @@ class ConnectBar(QWidget):
         layout.addWidget(self.encoding)
         layout.addWidget(self.button)
         self._connected = False
-        self._scanner = PortScanner(self)
-        self._scanner.found.connect(self.show_ports)
-        self.refresh.clicked.connect(self._scanner.scan)
+        self.scanner = PortScanner(self)
+        self.scanner.found.connect(self.show_ports)
+        self.refresh.clicked.connect(self.scanner.scan)
         self.button.clicked.connect(self._on_button)
         self.show_ports([])
-        self._scanner.scan()
+        self.scanner.scan()
 
     @Slot(list)
     def show_ports(self, ports: list[PortInfo]) -> None:
-        current = self.ports.currentData()
+        current = self.selected_port()
+        self._offered = [self._simulator, *(p for p in ports if not p.is_simulator)]
         self.ports.clear()
-        sim = simulator_port()
-        self.ports.addItem(self.tr("Simulated controller"), self._simulator_url)
-        for port in ports:
-            if port.device != sim.device:
-                self.ports.addItem(port.description, port.device)
-        index = self.ports.findData(current)
+        for port in self._offered:
+            self.ports.addItem(port.description, port.device)
+        if self._wanted is not None:
+            self._select(*self._wanted)
+        else:
+            self._select(current.device, current.identity)
+
+    def remember(self, url: str, identity: PortIdentity | None) -> None:
+        """Select this port whenever it is offered (by USB identity where known: COM numbers change)."""
+        self._wanted = (url, identity)
+        self._select(url, identity)
+
+    def _select(self, url: str, identity: PortIdentity | None) -> None:
+        found = find_by_identity(identity, self._offered) if identity is not None else None
+        device = found.device if found is not None else url
+        index = self.ports.findData(device)
+        if index < 0 and url.startswith("sim:"):
+            index = 0
         self.ports.setCurrentIndex(max(index, 0))
 
-    def selected_url(self) -> str:
-        return str(self.ports.currentData())
+    def selected_port(self) -> PortInfo:
+        index = self.ports.currentIndex()
+        return self._offered[index] if 0 <= index < len(self._offered) else self._simulator
+
+    def offered(self) -> list[PortInfo]:
+        return list(self._offered)
+
+    def set_encoding(self, encoding: str) -> None:
+        self.encoding.setCurrentIndex(max(self.encoding.findData(encoding), 0))
 
     def set_connected(self, connected: bool) -> None:
         self._connected = connected
@@ -110,4 +95,4 @@ class ConnectBar(QWidget):
         if self._connected:
             self.disconnect_requested.emit()
         else:
-            self.connect_requested.emit(self.selected_url(), str(self.encoding.currentData()))
+            self.connect_requested.emit(self.selected_port(), str(self.encoding.currentData()))

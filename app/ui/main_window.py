@@ -1,83 +1,193 @@
-"""The main window: lays out the connect bar, the docks and the status bar, and forwards to the session."""
+"""The main window: lays out the connect bar, the docks, menus and the status bar, and forwards; each panel
+is its own module."""
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt, Slot
-from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow, QPlainTextEdit, QWidget
+from PySide6.QtCore import QByteArray, Qt, Slot
+from PySide6.QtGui import QAction, QCloseEvent, QKeySequence
+from PySide6.QtWidgets import (
+    QDockWidget,
+    QLabel,
+    QMainWindow,
+    QMessageBox,
+    QPlainTextEdit,
+    QVBoxLayout,
+    QWidget,
+)
 
-from app.device.events import JobFinished, SessionState, StateChanged
+from app import __version__
+from app.device.events import JobFinished
 from app.device.messages import Mode
-from app.device.session import Session
+from app.ui import settings as keys
 from app.ui.connect_bar import ConnectBar
+from app.ui.connection_controller import ConnectionController
 from app.ui.connection_status import ConnectionStatus
+from app.ui.context import StudioContext
 from app.ui.device_panel import DevicePanel
-from app.ui.session_bridge import SessionBridge
+from app.ui.safety_panel import SafetyPanel
+from app.widgets.mode_buttons import mode_name
+
+_LAYOUT_VERSION = 1  # bump when docks are added or renamed, so an old saved layout is not applied
 
 
 class MainWindow(QMainWindow):
-    def __init__(self, session: Session, bridge: SessionBridge, simulator_url: str) -> None:
+    def __init__(self, context: StudioContext, simulator_url: str) -> None:
         super().__init__()
-        self._session = session
+        self._context = context
         self.setWindowTitle(self.tr("RobotAnno Studio"))
         self.setObjectName("main_window")
-        self.resize(1100, 700)
+        self.resize(1280, 800)
 
         self.connect_bar = ConnectBar(simulator_url, self)
-        toolbar = self.addToolBar(self.tr("Connection"))
-        toolbar.setObjectName("connection_toolbar")
-        toolbar.addWidget(self.connect_bar)
-
+        self.status = ConnectionStatus(self)
         self.program_text = QPlainTextEdit(self)  # the program editor takes this place in a later issue
         self.program_text.setObjectName("program_text")
-        self.program_text.setPlaceholderText(self.tr("Program"))
-        self.setCentralWidget(self.program_text)
+        self.program_text.setPlaceholderText(self.tr("Program: taught points are inserted at the cursor"))
+        central = QWidget(self)
+        column = QVBoxLayout(central)
+        column.setContentsMargins(0, 0, 0, 0)
+        self.connection = ConnectionController(context, self.connect_bar, self.status, central)
+        column.addWidget(self.connection.banner)
+        column.addWidget(self.program_text, 1)
+        self.setCentralWidget(central)
 
-        self.device_panel = DevicePanel(self)
+        self.device_panel = DevicePanel(context, self)
         self.mode_buttons = self.device_panel.mode_buttons
-        self.mode_buttons.set_available(False)
-        left = Qt.DockWidgetArea.LeftDockWidgetArea
+        self.safety_panel = SafetyPanel(context, self)
+        left, right = Qt.DockWidgetArea.LeftDockWidgetArea, Qt.DockWidgetArea.RightDockWidgetArea
+        self.docks: dict[str, QDockWidget] = {}
         self._add_dock(self.tr("Device"), "device_dock", self.device_panel, left)
+        self._add_dock(self.tr("Safety"), "safety_dock", self.safety_panel, right)
 
-        self.status = ConnectionStatus(self)
-        self.statusBar().addPermanentWidget(self.status)
+        self._servo = QLabel(self)
+        self._servo.setObjectName("servo_state")
+        self._safety = QLabel(self)
+        self._safety.setObjectName("safety_summary")
         self._message = QLabel(self)
         self.statusBar().addWidget(self._message, 1)
+        self.statusBar().addPermanentWidget(self.status)
+        self.statusBar().addPermanentWidget(self._servo)
+        self.statusBar().addPermanentWidget(self._safety)
 
-        self.connect_bar.connect_requested.connect(self._connect)
-        self.connect_bar.disconnect_requested.connect(session.disconnect)
-        self.mode_buttons.mode_requested.connect(self._request_mode)
-        bridge.state_changed.connect(self._on_state)
-        bridge.mode_changed.connect(self.mode_buttons.show_mode)
-        bridge.mode_changed.connect(self.status.show_mode)
-        bridge.health_changed.connect(self.status.show_health)
-        bridge.job_finished.connect(self._on_job_finished)
+        self._build_menus()
+        self.device_panel.servo_changed.connect(self._show_servo)
+        context.robot.changed.connect(self._show_safety)
+        context.bridge.job_finished.connect(self._on_job_finished)
+        context.bridge.mode_changed.connect(self.status.show_mode)
+        context.bridge.health_changed.connect(self.status.show_health)
+        self._show_servo(None)
+        self._show_safety()
+        self._restore_layout()
 
+    @property
+    def context(self) -> StudioContext:
+        return self._context
+
+    # --- layout ---------------------------------------------------------------------------------
     def _add_dock(self, title: str, name: str, widget: QWidget, area: Qt.DockWidgetArea) -> QDockWidget:
         dock = QDockWidget(title, self)
         dock.setObjectName(name)
         dock.setWidget(widget)
         self.addDockWidget(area, dock)
+        self.docks[name] = dock
         return dock
 
-    @Slot(str, str)
-    def _connect(self, url: str, encoding: str) -> None:
-        self.status.show_port(self.connect_bar.ports.currentText())
-        self._session.connect(url, encoding)
+    def _restore_layout(self) -> None:
+        settings = self._context.settings
+        geometry, state = settings.get(keys.WINDOW_GEOMETRY), settings.get(keys.WINDOW_STATE)
+        if geometry:
+            self.restoreGeometry(QByteArray(geometry))
+        if state:
+            self.restoreState(QByteArray(state), _LAYOUT_VERSION)
 
-    @Slot(object)
-    def _request_mode(self, mode: Mode) -> None:
-        self._session.set_mode(mode)
+    def save_layout(self) -> None:
+        settings = self._context.settings
+        settings.set(keys.WINDOW_GEOMETRY, bytes(self.saveGeometry().data()))
+        settings.set(keys.WINDOW_STATE, bytes(self.saveState(_LAYOUT_VERSION).data()))
+        settings.sync()
 
+    # --- menus ----------------------------------------------------------------------------------
+    def _action(self, text: str, slot, shortcut: QKeySequence | str | None = None) -> QAction:
+        action = QAction(text, self)
+        if shortcut is not None:
+            action.setShortcut(QKeySequence(shortcut))
+        action.triggered.connect(slot)
+        return action
+
+    def _build_menus(self) -> None:
+        bar = self.menuBar()
+        file_menu = bar.addMenu(self.tr("&File"))
+        file_menu.addAction(self._action(self.tr("&Quit"), self.close, QKeySequence.StandardKey.Quit))
+
+        connection = bar.addMenu(self.tr("&Connection"))
+        connection.addAction(self._action(self.tr("&Connect / disconnect"), self.connect_bar.button.click,
+                                          "Ctrl+K"))  # fmt: skip
+        connection.addAction(self._action(self.tr("&Refresh ports"), self.connect_bar.scanner.scan, "F5"))
+        auto = self._action(self.tr("Reconnect &automatically"), self.connection.set_auto_reconnect)
+        auto.setCheckable(True)
+        auto.setChecked(self.connection.reconnector.enabled)
+        connection.addAction(auto)
+
+        controller = bar.addMenu(self.tr("C&ontroller"))
+        self.estop_action = self._action(self.tr("&Emergency stop"), self.device_panel.emergency_stop, "Esc")
+        # Esc stops the arm wherever the focus is inside the application.
+        self.estop_action.setShortcutContext(Qt.ShortcutContext.ApplicationShortcut)
+        controller.addAction(self.estop_action)
+        controller.addSeparator()
+        for index, mode in enumerate(Mode, start=1):
+            button = self.mode_buttons.button(mode)
+            action = self._action(self.tr("{mode} mode").format(mode=mode_name(mode)), button.click,
+                                  f"Ctrl+{index}")  # fmt: skip
+            controller.addAction(action)
+        controller.addSeparator()
+        controller.addAction(self._action(self.tr("&Pause"), self.device_panel.pause.click, "F7"))
+        controller.addAction(self._action(self.tr("C&ontinue"), self.device_panel.resume.click, "F8"))
+
+        self.toolbar = self.addToolBar(self.tr("Connection"))
+        self.toolbar.setObjectName("connection_toolbar")
+        self.toolbar.addWidget(self.connect_bar)
+        self.toolbar.addAction(self.estop_action)
+
+        self.view_menu = bar.addMenu(self.tr("&View"))
+        for dock in self.docks.values():
+            self.view_menu.addAction(dock.toggleViewAction())
+
+        self.help_menu = bar.addMenu(self.tr("&Help"))
+        self.help_menu.addAction(self._action(self.tr("&About RobotAnno Studio"), self.show_about))
+
+    def add_panel_dock(self, title: str, name: str, widget: QWidget, area: Qt.DockWidgetArea) -> QDockWidget:
+        """For panels built outside the window (jog, speed, position, console)."""
+        dock = self._add_dock(title, name, widget, area)
+        self.view_menu.addAction(dock.toggleViewAction())
+        return dock
+
+    @Slot()
+    def show_about(self) -> None:
+        QMessageBox.about(
+            self,
+            self.tr("About RobotAnno Studio"),
+            self.tr("RobotAnno Studio {version}\nKinematics: {backend}").format(
+                version=__version__, backend=self._context.robot.kinematics.name
+            ),
+        )
+
+    # --- status bar -----------------------------------------------------------------------------
     @Slot(object)
-    def _on_state(self, event: StateChanged) -> None:
-        self.status.show_state(event)
-        self.connect_bar.set_connected(event.state.is_open or event.state is SessionState.CONNECTING)
-        self.mode_buttons.set_available(event.state.is_open)
-        if event.reason:
-            self._message.setText(event.reason)
+    def _show_servo(self, on: bool | None) -> None:
+        text = {None: self.tr("Servo: unknown"), True: self.tr("Servo: on"), False: self.tr("Servo: off")}[on]
+        self._servo.setText(text)
+
+    @Slot()
+    def _show_safety(self) -> None:
+        self._safety.setText(self.safety_panel.summary())
+        self._safety.setStyleSheet("color: #b26a00;" if self._context.robot.guard.active else "")
 
     @Slot(object)
     def _on_job_finished(self, event: JobFinished) -> None:
         if not event.ok:
             text = self.tr("{job} failed: {error}")
             self._message.setText(text.format(job=event.kind.value, error=event.error))
+
+    def closeEvent(self, event: QCloseEvent) -> None:
+        self.save_layout()
+        super().closeEvent(event)

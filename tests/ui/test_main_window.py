@@ -1,57 +1,149 @@
-"""The first window: connects to the simulated controller and shows its mode; mode buttons switch it."""
+"""The main window against the simulated controller: connect, modes by the rules, emergency stop, a pulled
+port and its reconnection, the port remembered, the layout kept."""
 
 from __future__ import annotations
 
 from collections.abc import Iterator
 
 import pytest
+from PySide6.QtCore import Qt
+from PySide6.QtTest import QTest
+from studio_fixtures import close_window, open_window
 
+from app.device.events import SessionState
+from app.device.link import Direction
 from app.device.messages import Mode
-from app.ui.application import build_window, create_application
+from app.device.ports import PortInfo
+from app.ui import settings as keys
 from app.ui.main_window import MainWindow
 
 
 @pytest.fixture
 def window(qtbot, tmp_path) -> Iterator[MainWindow]:
-    create_application([])
-    win, session = build_window()
-    qtbot.addWidget(win)
-    win.show()
+    win = open_window(qtbot, tmp_path)
     yield win
-    session.close()
+    close_window(win)
 
 
-def _connect(qtbot, win: MainWindow, url: str) -> None:
-    index = win.connect_bar.ports.findData(url)
-    if index < 0:
-        win.connect_bar.ports.addItem(url, url)
-        index = win.connect_bar.ports.findData(url)
-    win.connect_bar.ports.setCurrentIndex(index)
-    win.connect_bar.button.click()
+def _connect_sim(qtbot, win: MainWindow, tmp_path, options: str = "&clock=manual") -> None:
+    port = PortInfo(f"sim://?state={tmp_path / 'sim'}{options}", "Simulated controller")
+    win.connection.connect_port(port, "gbk")
+    qtbot.waitUntil(lambda: win.mode_buttons.button(Mode.IDLE).isChecked(), timeout=5000)
 
 
-def test_window_connects_to_the_simulator_and_shows_the_mode(qtbot, window: MainWindow, tmp_path) -> None:
+@pytest.fixture
+def traffic(window: MainWindow) -> list[bytes]:
+    out: list[bytes] = []
+    window.context.bridge.traffic.connect(
+        lambda t: out.append(t.data) if t.direction is Direction.OUT else None
+    )
+    return out
+
+
+def test_connects_and_shows_the_mode(qtbot, window: MainWindow, tmp_path) -> None:
     assert window.connect_bar.ports.itemText(0) == "Simulated controller"
-    _connect(qtbot, window, f"sim://?state={tmp_path}")
-    qtbot.waitUntil(lambda: window.status.mode.text() == "Mode: Idle", timeout=5000)
+    _connect_sim(qtbot, window, tmp_path)
     assert window.status.state.text() == "Connected"
-    assert window.mode_buttons.button(Mode.IDLE).isChecked()
+    assert window.status.mode.text() == "Mode: Idle"
     assert window.connect_bar.button.text() == "Disconnect"
+    assert not window.mode_buttons.button(Mode.IDLE).isEnabled()  # already there
+    assert window.mode_buttons.button(Mode.DEBUG).isEnabled()
 
 
-def test_mode_button_switches_the_controller(qtbot, window: MainWindow, tmp_path) -> None:
-    _connect(qtbot, window, f"sim://?state={tmp_path}")
-    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.IDLE).isChecked(), timeout=5000)
+def test_controls_wait_for_a_connection_and_say_why(window: MainWindow) -> None:
+    button = window.mode_buttons.button(Mode.DEBUG)
+    assert not button.isEnabled()
+    assert "Connect" in button.toolTip()
+    assert not window.device_panel.estop.isEnabled()
+    assert not window.device_panel.servo_on_button.isEnabled()
+
+
+def test_mode_buttons_switch_and_debug_commands_follow(qtbot, window: MainWindow, tmp_path) -> None:
+    _connect_sim(qtbot, window, tmp_path)
+    assert not window.device_panel.servo_off_button.isEnabled()
+    assert "debug mode" in window.device_panel.servo_off_button.toolTip()
     window.mode_buttons.button(Mode.DEBUG).click()
     qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.DEBUG).isChecked(), timeout=5000)
-    assert window.status.mode.text() == "Mode: Debug"
-    window.connect_bar.button.click()  # disconnect
-    qtbot.waitUntil(lambda: window.status.state.text() == "Disconnected", timeout=5000)
-    assert not window.mode_buttons.button(Mode.IDLE).isEnabled()
+    qtbot.waitUntil(lambda: window.device_panel.servo_off_button.isEnabled(), timeout=5000)
+    window.device_panel.servo_off_button.click()
+    assert window.findChild(type(window.status.mode), "servo_state").text() == "Servo: off"
+    controller = window.context.session.link.port.controller
+    qtbot.waitUntil(lambda: not controller.machine.settings.servo_on, timeout=5000)
+
+
+def test_run_to_idle_goes_through_stop(qtbot, window: MainWindow, tmp_path, traffic) -> None:
+    _connect_sim(qtbot, window, tmp_path)
+    window.mode_buttons.button(Mode.RUN).click()
+    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.RUN).isChecked(), timeout=5000)
+    assert window.device_panel.pause.isEnabled()
+    before = len(traffic)
+    window.mode_buttons.button(Mode.IDLE).click()
+    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.IDLE).isChecked(), timeout=10000)
+    after = [d for d in traffic[before:] if d != b"\x05"]
+    assert after[0] == b"0" and b"\x10" in after
+
+
+def test_file_mode_suspends_polling(qtbot, window: MainWindow, tmp_path, traffic) -> None:
+    _connect_sim(qtbot, window, tmp_path)
+    window.mode_buttons.button(Mode.FILE).click()
+    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.FILE).isChecked(), timeout=5000)
+    polls = traffic.count(b"\x05")
+    qtbot.wait(600)  # two poll periods of 4 Hz: none may go out
+    assert traffic.count(b"\x05") == polls
+    assert window.status.state.text() == "Connected"
+
+
+def test_escape_sends_the_emergency_stop_from_anywhere(qtbot, window: MainWindow, tmp_path, traffic) -> None:
+    _connect_sim(qtbot, window, tmp_path)
+    window.activateWindow()
+    qtbot.waitUntil(window.isActiveWindow, timeout=3000)
+    window.program_text.setFocus()
+    QTest.keyClick(window.program_text, Qt.Key.Key_Escape)
+    qtbot.waitUntil(lambda: b"\x18" in traffic, timeout=3000)  # the vendor's file has _flagSoftRst=1
+
+
+def test_a_pulled_port_disables_controls_and_reconnects(qtbot, window: MainWindow, tmp_path) -> None:
+    _connect_sim(qtbot, window, tmp_path)
+    window.connection.reconnector._interval = 1  # a short countdown for the test
+    port = window.context.session.link.port
+    port.cable.unplug()
+    qtbot.waitUntil(lambda: window.status.state.text() == "Port lost", timeout=5000)
+    assert window.connection.banner.isVisible()
+    assert not window.mode_buttons.button(Mode.DEBUG).isEnabled()
+    assert not window.device_panel.estop.isEnabled()
+    qtbot.waitUntil(lambda: "Reconnecting in" in window.connection.banner.message.text(), timeout=3000)
+    qtbot.wait(1500)  # one attempt fails while the cable is out
+    assert window.context.session.state is SessionState.LOST
+    port.cable.replug()
+    qtbot.waitUntil(lambda: window.status.state.text() == "Connected", timeout=8000)
+    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.IDLE).isChecked(), timeout=5000)
+    assert not window.connection.banner.isVisible()
+
+
+def test_cancel_stops_reconnecting(qtbot, window: MainWindow, tmp_path) -> None:
+    _connect_sim(qtbot, window, tmp_path)
+    window.context.session.link.port.cable.unplug()
+    qtbot.waitUntil(lambda: window.connection.banner.isVisible(), timeout=5000)
+    window.connection.banner.cancel.click()
+    assert not window.connection.reconnector.active
+    assert "Not reconnecting" in window.connection.banner.message.text()
 
 
 def test_a_port_that_cannot_be_opened_is_reported(qtbot, window: MainWindow) -> None:
-    _connect(qtbot, window, "/dev/ttyDOES-NOT-EXIST")
+    window.connection.connect_port(PortInfo("/dev/ttyDOES-NOT-EXIST", "missing"), "gbk")
     qtbot.waitUntil(lambda: "/dev/ttyDOES-NOT-EXIST" in window.status.state.toolTip(), timeout=5000)
     assert window.status.state.text() == "Disconnected"
-    assert "/dev/ttyDOES-NOT-EXIST" in window.status.state.toolTip()
+
+
+def test_the_port_and_layout_are_remembered(qtbot, tmp_path) -> None:
+    win = open_window(qtbot, tmp_path)
+    _connect_sim(qtbot, win, tmp_path)
+    win.docks["safety_dock"].hide()
+    close_window(win)
+    assert win.context.settings.get(keys.LAST_PORT_URL).startswith("sim://")
+    again = open_window(qtbot, tmp_path)
+    try:
+        assert again.connect_bar.selected_port().device.startswith("sim://")
+        assert not again.docks["safety_dock"].isVisible()
+    finally:
+        close_window(again)

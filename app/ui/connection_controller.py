@@ -1,0 +1,68 @@
+"""Connect and disconnect as the connect bar asks, remember the port by USB identity, reconnect on loss."""
+
+from __future__ import annotations
+
+from PySide6.QtCore import QObject, Slot
+
+from app.device.events import SessionState, StateChanged
+from app.device.ports import PortIdentity, PortInfo
+from app.ui import settings as keys
+from app.ui.connect_bar import ConnectBar
+from app.ui.connection_status import ConnectionStatus
+from app.ui.context import StudioContext
+from app.ui.reconnect import LostBanner, Reconnector
+
+
+class ConnectionController(QObject):
+    def __init__(
+        self, context: StudioContext, bar: ConnectBar, status: ConnectionStatus, banner_parent: QObject
+    ) -> None:
+        super().__init__(bar)
+        self._context = context
+        self._bar = bar
+        self._status = status
+        self.reconnector = Reconnector(context.session, context.bridge, parent=self)
+        self.reconnector.enabled = context.settings.get(keys.AUTO_RECONNECT)
+        self.banner = LostBanner(self.reconnector, banner_parent)  # type: ignore[arg-type]
+        identity = PortIdentity.from_text(context.settings.get(keys.LAST_PORT_IDENTITY))
+        last_url = context.settings.get(keys.LAST_PORT_URL)
+        if last_url or identity:
+            bar.remember(last_url, identity)
+        bar.set_encoding(context.settings.get(keys.ENCODING))
+        bar.connect_requested.connect(self.connect_port)
+        bar.disconnect_requested.connect(self.disconnect)
+        context.bridge.state_changed.connect(self._on_state)
+
+    @Slot(object, str)
+    def connect_port(self, port: PortInfo, encoding: str) -> None:
+        settings = self._context.settings
+        settings.set(keys.LAST_PORT_URL, port.device)
+        settings.set(keys.LAST_PORT_IDENTITY, port.identity.to_text() if port.identity else "")
+        settings.set(keys.ENCODING, encoding)
+        self._bar.remember(port.device, port.identity)
+        self.reconnector.set_identity(port.identity)
+        self._status.show_port(port.description)
+        self._context.session.connect(port.device, encoding)
+
+    @Slot()
+    def disconnect(self) -> None:
+        self.reconnector.cancel()
+        self._context.session.disconnect()
+
+    def set_auto_reconnect(self, on: bool) -> None:
+        self.reconnector.enabled = on
+        self._context.settings.set(keys.AUTO_RECONNECT, on)
+        if not on:
+            self.reconnector.cancel()
+
+    @Slot(object)
+    def _on_state(self, event: StateChanged) -> None:
+        self._status.show_state(event)
+        # While a reconnect is pending, the bar offers Disconnect (which also cancels it).
+        state = event.state
+        pending = state is SessionState.LOST and self.reconnector.enabled
+        self._bar.set_connected(state.is_open or state is SessionState.CONNECTING or pending)
+        if event.state is SessionState.LOST:
+            self.banner.show_lost(event.reason)
+        elif event.state.is_open or event.state is SessionState.DISCONNECTED:
+            self.banner.hide()
