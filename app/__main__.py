@@ -1,4 +1,4 @@
-"""`python -m app`: the GUI, or a subcommand (sim, ports, params, kin)."""
+"""`python -m app`: the GUI, or a subcommand (sim, ports, params, kin, lint)."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ import sys
 
 from app import __version__
 from app.device import cli as device_cli
+from app.program import cli as program_cli
 from app.robot import cli as robot_cli
 
 
@@ -23,6 +24,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     device_cli.register(sub)
     robot_cli.register(sub)
+    program_cli.register(sub)
     return parser
 
 
