@@ -6,6 +6,7 @@ adapting the application to such a controller starts here.
 
 from __future__ import annotations
 
+import codecs
 import re
 from collections.abc import Sequence
 
@@ -15,6 +16,17 @@ LINE_RATE_BYTES_PER_S = 11_520  # 10 bits a byte on the wire
 WIRE_ENCODING_DEFAULT = "gbk"
 WIRE_ENCODINGS = ("gbk", "utf-8")
 EOL = b"\r\n"
+
+
+def checked_encoding(encoding: str) -> str:
+    """The codec's canonical name ("gbk", "utf-8"); ValueError for any other wire encoding."""
+    try:
+        name = codecs.lookup(encoding).name
+    except LookupError:
+        name = ""
+    if name not in WIRE_ENCODINGS:
+        raise ValueError(f"wire encoding must be one of {', '.join(WIRE_ENCODINGS)}, not {encoding!r}")
+    return name
 
 # --- modes --------------------------------------------------------------------------------------
 POLL_HZ_DEFAULT = 4.0

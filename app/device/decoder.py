@@ -20,7 +20,6 @@ Decisions where protocol.md leaves room:
 
 from __future__ import annotations
 
-import codecs
 import re
 
 from app.device.conventions import (
@@ -30,7 +29,7 @@ from app.device.conventions import (
     OK_TEXT,
     TEACH_DECIMALS,
     WIRE_ENCODING_DEFAULT,
-    WIRE_ENCODINGS,
+    checked_encoding,
 )
 from app.device.messages import (
     Alarm,
@@ -64,15 +63,6 @@ _ERR_WORD = ERR_PREFIX.rstrip()
 _ALM_WORD = ALM_PREFIX.rstrip()
 _OK_FIRST, _ERR_FIRST, _ALM_FIRST = OK_TEXT[0], ERR_PREFIX[0], ALM_PREFIX[0]
 
-
-def _checked_encoding(encoding: str) -> str:
-    try:
-        name = codecs.lookup(encoding).name
-    except LookupError:
-        name = ""
-    if name not in WIRE_ENCODINGS:
-        raise ValueError(f"wire encoding must be one of {', '.join(WIRE_ENCODINGS)}, not {encoding!r}")
-    return name
 
 
 def _classify(text: str, raw: bytes) -> Message:
@@ -110,7 +100,7 @@ class Decoder:
     def __init__(self, encoding: str = WIRE_ENCODING_DEFAULT, max_line: int = 4096) -> None:
         if isinstance(max_line, bool) or not isinstance(max_line, int) or max_line < 1:
             raise ValueError(f"max_line must be a positive integer, not {max_line!r}")
-        self._encoding = _checked_encoding(encoding)
+        self._encoding = checked_encoding(encoding)
         self._max_line = max_line
         self._buf = bytearray()  # the line so far, never longer than max_line
         self._garbled = False  # the line so far ends in garbage bytes
@@ -124,7 +114,7 @@ class Decoder:
 
     def set_encoding(self, encoding: str) -> None:
         """`gbk` or `utf-8`; applies to every line completed from now on, the one under way included."""
-        self._encoding = _checked_encoding(encoding)
+        self._encoding = checked_encoding(encoding)
 
     @property
     def max_line(self) -> int:

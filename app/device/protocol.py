@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import codecs
 import math
 import operator
 import re
@@ -10,7 +9,13 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from enum import Enum
 
-from app.device.conventions import EOL, RUN_SLOTS, TEACH_DECIMALS, WIRE_ENCODING_DEFAULT, WIRE_ENCODINGS
+from app.device.conventions import (
+    EOL,
+    RUN_SLOTS,
+    TEACH_DECIMALS,
+    WIRE_ENCODING_DEFAULT,
+    checked_encoding,
+)
 from app.device.messages import ControlByte
 from app.robot.kinematics.base import CartesianAxis
 
@@ -121,19 +126,10 @@ class Slot:
 # --- encoding -----------------------------------------------------------------------------------
 
 
-def _checked_encoding(encoding: str) -> str:
-    try:
-        name = codecs.lookup(encoding).name
-    except LookupError:
-        name = ""
-    if name not in WIRE_ENCODINGS:
-        raise ValueError(f"wire encoding must be one of {', '.join(WIRE_ENCODINGS)}, not {encoding!r}")
-    return name
-
 
 def _encode(text: str, encoding: str, what: str) -> bytes:
     try:
-        return text.encode(_checked_encoding(encoding))
+        return text.encode(checked_encoding(encoding))
     except UnicodeEncodeError as exc:
         before = text[: exc.start]
         line = before.count("\n") + 1
