@@ -116,6 +116,7 @@ class Session:
         self._positions = PositionTracker()
         self._position_polling = False
         self._port: serial.SerialBase | None = None  # kept after a loss, to reopen the same adapter
+        self._closer: threading.Thread | None = None
         self._stop = threading.Event()
         self._jobs = JobRunner(self._emit)
         self._poller = threading.Thread(target=self._poll_loop, name="session-poller", daemon=True)
@@ -169,8 +170,10 @@ class Session:
     def connect(self, url: str, encoding: str | None = None) -> Job:
         """Open the port on the job thread; the outcome arrives as StateChanged (with a reason on failure)."""
         with self._lock:
-            if self._state.is_open or self._state is SessionState.CONNECTING:
-                self._close_link("reconnecting")
+            if self._state is not SessionState.DISCONNECTED and self._state is not SessionState.LOST:
+                self._detach_link()
+                self._set_state(SessionState.DISCONNECTED, "reconnecting")
+            self._port = None
             self._set_state(SessionState.CONNECTING)
             self._url = url
             self._encoding = encoding or self._options.encoding
@@ -178,6 +181,7 @@ class Session:
         return self._jobs.submit(JobKind.CONNECT, lambda job: self._open(url))
 
     def _open(self, url: str) -> None:
+        self._await_closed()
         try:
             port = open_serial(url)
         except LinkError as exc:
@@ -193,6 +197,7 @@ class Session:
             port = self._port
             if port is None or self._state is not SessionState.LOST:
                 raise JobFailed("nothing to reconnect")
+            self._await_closed()
             try:
                 if device is not None and device != port.port:
                     port.port = device
@@ -223,20 +228,30 @@ class Session:
         """Close the port (a hold-jog is stopped first by the caller's stop; see jog_stop_all)."""
         self._jobs.cancel_all()
         with self._lock:
-            self._close_link("disconnected")
+            self._detach_link()
             self._port = None
             if self._state is not SessionState.DISCONNECTED:
                 self._set_state(SessionState.DISCONNECTED)
 
-    def _close_link(self, reason: str) -> None:
+    def _detach_link(self) -> None:
+        """Stop using the link at once. Its threads end and the port closes on a closer thread, so the
+        caller (the GUI thread) never waits on the port; the next open waits for that first."""
         link, self._link = self._link, None
-        if link is not None:
-            link.close()
         self._set_mode(None)
+        if link is not None:
+            closer = threading.Thread(target=link.close, name="link-close", daemon=True)
+            closer.start()
+            self._closer = closer
+
+    def _await_closed(self, timeout: float = 2.0) -> None:
+        closer = self._closer
+        if closer is not None:
+            closer.join(timeout)
 
     def close(self) -> None:
         """End the session for good: port closed, threads stopped (bounded in time)."""
         self.disconnect()
+        self._await_closed()
         self._stop.set()
         self.log.wake()
         self._jobs.stop()

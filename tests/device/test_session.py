@@ -209,3 +209,19 @@ def test_positions_are_polled_while_jogging(sim) -> None:
     count = events.sent().count(b"P=J1")
     wait_until(lambda: False, timeout=0.3)
     assert events.sent().count(b"P=J1") <= count + 1
+
+
+def test_connecting_again_while_connected_replaces_the_link(sim, tmp_path) -> None:
+    session = sim.session
+    first = session.link
+    session.connect(f"sim://?state={tmp_path}/other&clock=manual").result(5)
+    assert session.link is not first and session.state is SessionState.ONLINE
+    assert wait_until(lambda: session.mode is Mode.IDLE)
+
+
+def test_disconnect_then_the_port_closes(sim) -> None:
+    session = sim.session
+    port = session.link.port
+    session.disconnect()  # closes on a closer thread: the GUI thread never waits on the port
+    assert session.state is SessionState.DISCONNECTED and session.link is None
+    assert wait_until(lambda: not port.is_open)
