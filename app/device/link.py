@@ -58,6 +58,7 @@ class _Outgoing:
     data: bytes
     origin: Origin
     ticket: int
+    urgent: bool = False  # written even while the link closes (a stop must not be lost)
     sent: int = 0
     cancelled: bool = False
     done: threading.Event = field(default_factory=threading.Event)
@@ -145,7 +146,7 @@ class Link:
     def send_urgent(self, data: bytes, origin: Origin = Origin.USER, *, discard_queued: bool = False) -> None:
         """Stop or emergency-stop bytes: written before anything queued. `discard_queued` drops the queue
         (motion requested before an emergency stop must not follow it)."""
-        item = _Outgoing(data, origin, next(self._tickets))
+        item = _Outgoing(data, origin, next(self._tickets), urgent=True)
         with self._lock:
             if self._closing or self._lost_reported:
                 return
@@ -199,9 +200,13 @@ class Link:
         with self._lock:
             while not self._closing and not self._lost_reported and not self._queue and not self._urgent:
                 self._lock.wait()
-            if self._closing or self._lost_reported:
+            if self._lost_reported:
                 return None
-            return self._urgent.popleft() if self._urgent else self._queue.popleft()
+            if self._urgent:  # stop bytes sent just before a close still go out
+                return self._urgent.popleft()
+            if self._closing:
+                return None
+            return self._queue.popleft()
 
     def _write(self, data: bytes, origin: Origin) -> None:
         self._port.write(data)
@@ -219,7 +224,7 @@ class Link:
         try:
             while item.sent < len(item.data):
                 with self._lock:
-                    if item.cancelled or self._closing:
+                    if item.cancelled or (self._closing and not item.urgent):
                         return
                     # Only 0x18 may cut into a message being written (the controller acts on it even
                     # mid-body); any other byte would land inside a line or a file body, so other urgent
@@ -254,6 +259,8 @@ class Link:
                         self._on_traffic(Traffic(self._clock(), Direction.IN, data))
                     self._on_receive(data)
         finally:
+            if threading.current_thread() is not self._writer:
+                self._writer.join(1.0)  # let the last urgent bytes out before the port closes
             with contextlib.suppress(serial.SerialException, OSError):
                 port.close()
 

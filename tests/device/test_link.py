@@ -199,3 +199,20 @@ def test_close_is_bounded_in_time() -> None:
 def test_opening_a_missing_port_says_which_and_why() -> None:
     with pytest.raises(LinkError, match="/dev/does-not-exist"):
         open_serial("/dev/does-not-exist")
+
+
+def test_a_stop_sent_just_before_close_still_goes_out() -> None:
+    port = SlowPort()
+    port.open()
+    link = Link(port, on_receive=lambda d: None, on_lost=lambda r: None)
+    link.send(b"J1+\r\n")
+    time.sleep(0.05)  # the writer is blocked on the port with it
+    link.send(b"J2+\r\n")  # queued: dropped by the close
+    link.send_urgent(b"J10\r\n")
+    closing = threading.Thread(target=link.close)
+    closing.start()  # close() begins while the writer is still blocked
+    time.sleep(0.05)
+    port.gate.set()
+    closing.join(5)
+    assert bytes(port.written) == b"J1+\r\nJ10\r\n"
+    assert not port.is_open
