@@ -1,5 +1,6 @@
-"""Take the README's screenshots: the real window, connected to the simulated controller, rendered on the
-display Qt is given (run under `xvfb-run -a -s "-screen 0 1280x1024x24"`). Writes docs/screenshots/*.png."""
+"""Take the README's screenshots: the real window, connected to the simulated controller and jogged to a
+pose, rendered on the display Qt is given (run under `xvfb-run -a -s "-screen 0 1280x1024x24"`).
+Writes docs/screenshots/*.png."""
 
 from __future__ import annotations
 
@@ -8,12 +9,16 @@ import tempfile
 import time
 from pathlib import Path
 
+from PySide6.QtCore import QSettings
 from PySide6.QtWidgets import QApplication
 
 from app.device.messages import Mode
-from app.ui.application import build_window, create_application, install_translator, simulator_url
+from app.device.ports import PortInfo
+from app.ui.application import build_context, build_window, create_application, install_translator
+from app.ui.settings import Settings
 
 OUT = Path(__file__).resolve().parents[1] / "docs" / "screenshots"
+POSE = {1: 30.0, 2: -20.0, 3: -60.0, 4: 15.0, 5: -80.0, 6: 45.0}
 
 
 def settle(app: QApplication, seconds: float) -> None:
@@ -26,16 +31,25 @@ def settle(app: QApplication, seconds: float) -> None:
 def shoot(lang: str, name: str) -> None:
     app = create_application(sys.argv)
     translator = install_translator(app, lang)
-    with tempfile.TemporaryDirectory() as state:
-        window, session = build_window(simulator_url(Path(state)))
+    with tempfile.TemporaryDirectory() as home:
+        settings = Settings(QSettings(str(Path(home) / "settings.ini"), QSettings.Format.IniFormat))
+        context = build_context(settings)
+        window = build_window(context)
+        window.resize(1400, 900)
         window.show()
+        sim = window.connect_bar.offered()[0]
+        window.connection.connect_port(PortInfo(f"sim://?state={home}", sim.description), "gbk")
         settle(app, 1.0)
-        session.set_mode(Mode.DEBUG).result(5)
-        settle(app, 0.5)
+        context.session.set_mode(Mode.DEBUG).result(5)
+        context.session.move_joints(POSE)
+        settle(app, 6.0)  # the simulator moves in real time here
+        window.speed_panel.read_from_controller()  # queries wait behind the move in the simulator
+        window.position_panel.teach.action.trigger()
+        settle(app, 1.5)
         OUT.mkdir(parents=True, exist_ok=True)
         window.grab().save(str(OUT / name))
-        session.close()
         window.close()
+        context.session.close()
     if translator is not None:
         app.removeTranslator(translator)
     print(OUT / name)

@@ -36,12 +36,14 @@ def install_translator(app: QApplication, lang: str | None) -> QTranslator | Non
     """Chinese from the shipped .qm where the system (or --lang) asks for it; English is the source."""
     name = lang or QLocale.system().name()
     if not name.lower().startswith("zh"):
+        QLocale.setDefault(QLocale(QLocale.Language.English, QLocale.Country.UnitedStates))
         return None
     translator = QTranslator(app)
     with as_file(resource("translations/robotanno_zh_CN.qm")) as qm:
         if not translator.load(str(qm)):
             return None
     app.installTranslator(translator)
+    QLocale.setDefault(QLocale(QLocale.Language.Chinese, QLocale.Country.China))
     return translator
 
 

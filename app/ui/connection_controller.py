@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from PySide6.QtCore import QObject, Slot
+from PySide6.QtCore import QObject, Signal, Slot
 
 from app.device.events import SessionState, StateChanged
 from app.device.ports import PortIdentity, PortInfo
@@ -14,6 +14,10 @@ from app.ui.reconnect import LostBanner, Reconnector
 
 
 class ConnectionController(QObject):
+    """`disconnecting` fires just before a disconnect, so a held jog is stopped while the port is open."""
+
+    disconnecting = Signal()
+
     def __init__(
         self, context: StudioContext, bar: ConnectBar, status: ConnectionStatus, banner_parent: QObject
     ) -> None:
@@ -47,6 +51,7 @@ class ConnectionController(QObject):
     @Slot()
     def disconnect(self) -> None:
         self.reconnector.cancel()
+        self.disconnecting.emit()
         self._context.session.disconnect()
 
     def set_auto_reconnect(self, on: bool) -> None:

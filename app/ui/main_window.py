@@ -24,10 +24,14 @@ from app.ui.connection_controller import ConnectionController
 from app.ui.connection_status import ConnectionStatus
 from app.ui.context import StudioContext
 from app.ui.device_panel import DevicePanel
+from app.ui.jog_panel import JogPanel
+from app.ui.position_panel import PositionPanel
 from app.ui.safety_panel import SafetyPanel
+from app.ui.speed_panel import SpeedPanel
+from app.ui.teach_action import insert_taught_line
 from app.widgets.mode_buttons import mode_name
 
-_LAYOUT_VERSION = 1  # bump when docks are added or renamed, so an old saved layout is not applied
+_LAYOUT_VERSION = 2  # bump when docks are added or renamed, so an old saved layout is not applied
 
 
 class MainWindow(QMainWindow):
@@ -56,8 +60,16 @@ class MainWindow(QMainWindow):
         self.safety_panel = SafetyPanel(context, self)
         left, right = Qt.DockWidgetArea.LeftDockWidgetArea, Qt.DockWidgetArea.RightDockWidgetArea
         self.docks: dict[str, QDockWidget] = {}
+        self.jog_panel = JogPanel(context, self)
+        self.speed_panel = SpeedPanel(context, self)
+        self.position_panel = PositionPanel(context, self)
         self._add_dock(self.tr("Device"), "device_dock", self.device_panel, left)
+        self._add_dock(self.tr("Jog"), "jog_dock", self.jog_panel, left)
+        self._add_dock(self.tr("Position"), "position_dock", self.position_panel, right)
+        self._add_dock(self.tr("Speed"), "speed_dock", self.speed_panel, right)
         self._add_dock(self.tr("Safety"), "safety_dock", self.safety_panel, right)
+        self.tabifyDockWidget(self.docks["speed_dock"], self.docks["safety_dock"])
+        self.docks["speed_dock"].raise_()
 
         self._servo = QLabel(self)
         self._servo.setObjectName("servo_state")
@@ -70,6 +82,9 @@ class MainWindow(QMainWindow):
         self.statusBar().addPermanentWidget(self._safety)
 
         self._build_menus()
+        self.speed_panel.speed_confirmed.connect(self.jog_panel.set_speed_values)
+        self.position_panel.line_taught.connect(self._insert_taught_line)
+        self.connection.disconnecting.connect(self.jog_panel.stop_all_motion)
         self.device_panel.servo_changed.connect(self._show_servo)
         context.robot.changed.connect(self._show_safety)
         context.bridge.job_finished.connect(self._on_job_finished)
@@ -139,6 +154,7 @@ class MainWindow(QMainWindow):
             action = self._action(self.tr("{mode} mode").format(mode=mode_name(mode)), button.click,
                                   f"Ctrl+{index}")  # fmt: skip
             controller.addAction(action)
+        controller.addAction(self.position_panel.teach_action)
         controller.addSeparator()
         controller.addAction(self._action(self.tr("&Pause"), self.device_panel.pause.click, "F7"))
         controller.addAction(self._action(self.tr("C&ontinue"), self.device_panel.resume.click, "F8"))
@@ -188,6 +204,11 @@ class MainWindow(QMainWindow):
             text = self.tr("{job} failed: {error}")
             self._message.setText(text.format(job=event.kind.value, error=event.error))
 
+    @Slot(str)
+    def _insert_taught_line(self, line: str) -> None:
+        insert_taught_line(self.program_text, line)
+
     def closeEvent(self, event: QCloseEvent) -> None:
+        self.jog_panel.stop_all_motion()  # a held jog never outlives the window
         self.save_layout()
         super().closeEvent(event)

@@ -52,3 +52,4 @@ def test_the_window_speaks_chinese(qtbot) -> None:
         assert bar.ports.itemText(0) == "模拟控制器"
     finally:
         app.removeTranslator(translator)
+        install_translator(app, "en")  # back to English messages for the tests that follow

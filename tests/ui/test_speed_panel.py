@@ -1,0 +1,100 @@
+"""The speed dock on the simulated controller: `P VE=` rate-limited while dragging, confirmed, presets."""
+
+from __future__ import annotations
+
+import itertools
+import time
+from collections.abc import Iterator
+
+import pytest
+from motion_fixtures import MotionStudio, enter_debug_mode, open_studio
+
+from app.device.link import Traffic
+from app.ui import settings as keys
+from app.ui.speed_panel import SEND_INTERVAL_S, Confirmation, SpeedPanel, SpeedValues
+
+
+@pytest.fixture
+def studio(qtbot, tmp_path) -> Iterator[MotionStudio]:
+    bench = open_studio(tmp_path)
+    yield bench
+    bench.close()
+
+
+def _panel(qtbot, studio: MotionStudio, debug: bool = True) -> SpeedPanel:
+    panel = SpeedPanel(studio.context)
+    qtbot.addWidget(panel)
+    panel.show()
+    if debug:
+        enter_debug_mode(studio)
+        qtbot.waitUntil(lambda: panel.controls["VE"].isEnabled(), timeout=5000)
+        # entering debug mode reads VE AC DE back from the controller
+        qtbot.waitUntil(
+            lambda: all(c.state is Confirmation.CONFIRMED for c in panel.controls.values()), timeout=5000
+        )
+    return panel
+
+
+def _sets(studio: MotionStudio, name: str) -> list[Traffic]:
+    return [t for t in studio.traffic.out() if t.data.startswith(f"P {name}=".encode())]
+
+
+def test_dragging_sends_at_most_ten_lines_a_second_then_the_final_value_and_a_query(qtbot, studio) -> None:
+    panel = _panel(qtbot, studio)
+    control = panel.controls["VE"]
+    slider = control.slider
+    slider.setSliderDown(True)
+    started = time.monotonic()
+    for value in range(5_000, 25_000, 50):
+        slider.setValue(value)
+        if value % 2_000 == 0:
+            qtbot.wait(20)  # the drag pauses a little now and then: the event loop runs
+    dragged = time.monotonic() - started
+    slider.setValue(24_900)
+    assert control.state is Confirmation.UNKNOWN
+    assert control.confirmation.text() == "not confirmed"
+    slider.setSliderDown(False)  # release
+    qtbot.waitUntil(lambda: control.state is Confirmation.CONFIRMED, timeout=5000)
+    sets = _sets(studio, "VE")
+    during, final = sets[:-1], sets[-1]
+    assert final.data == b"P VE=24900\r\n"
+    assert 1 <= len(during) <= dragged / SEND_INTERVAL_S + 2
+    gaps = [b.time - a.time for a, b in itertools.pairwise(during)]
+    assert all(gap >= SEND_INTERVAL_S * 0.9 for gap in gaps), gaps
+    last_set = studio.traffic.lines().index("P VE=24900")
+    assert "P=VE" in studio.traffic.lines()[last_set:]
+    assert studio.controller.machine.settings.ve == 24_900
+    assert panel.confirmed.ve == 24_900
+    assert control.confirmation.text() == "✔ confirmed"
+
+
+def test_joint_speed_is_shown_for_the_fastest_joint(qtbot, studio) -> None:
+    panel = _panel(qtbot, studio, debug=False)
+    panel.controls["VE"].spin.setValue(32_000)
+    # J1 has 320000 pulses per revolution (the fewest of the vendor's file): 32000 pulses/s = 36 °/s
+    assert panel.controls["VE"].joint_speed.text() == "J1: 36.00 °/s"
+
+
+def test_presets_are_sent_and_stored_in_the_settings(qtbot, studio) -> None:
+    panel = _panel(qtbot, studio)
+    panel.presets.setCurrentIndex(panel.preset_index("slow"))
+    panel.apply_preset.click()
+    qtbot.waitUntil(
+        lambda: all(c.state is Confirmation.CONFIRMED for c in panel.controls.values()), timeout=5000
+    )
+    lines = studio.traffic.lines()
+    assert {"P VE=5000", "P AC=50000", "P DE=50000"} <= set(lines)
+    assert panel.confirmed == SpeedValues(5_000, 50_000, 50_000)
+    panel.controls["VE"].spin.setValue(7_000)
+    panel.save_preset.click()
+    stored = studio.context.settings.get(keys.SPEED_PRESETS)
+    assert stored["slow"] == {"VE": 7_000, "AC": 50_000, "DE": 50_000}
+
+
+def test_outside_debug_mode_the_controls_are_disabled(qtbot, studio) -> None:
+    panel = _panel(qtbot, studio, debug=False)
+    assert not panel.controls["VE"].isEnabled()
+    assert not panel.apply_preset.isEnabled()
+    panel.controls["VE"].commit()
+    qtbot.wait(50)
+    assert _sets(studio, "VE") == []
