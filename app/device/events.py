@@ -8,6 +8,7 @@ from enum import Enum
 from app.device.link import Traffic
 from app.device.messages import Message, Mode
 from app.device.positions import JointPositions
+from app.findings import Text
 
 
 class SessionState(Enum):
@@ -36,6 +37,9 @@ TRANSITIONS: dict[SessionState, frozenset[SessionState]] = {
     ),
     SessionState.LOST: frozenset({SessionState.CONNECTING, SessionState.DISCONNECTED}),
 }
+
+
+NO_ERROR = Text("", "")
 
 
 class JobKind(Enum):
@@ -93,7 +97,7 @@ class JobFinished:
     job_id: int
     kind: JobKind
     ok: bool
-    error: str = ""
+    error: Text = NO_ERROR
 
 
 SessionEvent = (

@@ -17,6 +17,7 @@ from app.device.link import Origin
 from app.device.messages import ControlByte, ErrorReply, Message, Mode, Ok, RawData
 from app.device.mode_change import change_mode
 from app.device.protocol import Slot
+from app.findings import Text
 
 if TYPE_CHECKING:
     from app.device.session import Session
@@ -56,9 +57,19 @@ def upload(
             _follow(session, job, ticket, len(data))
             reply = session.wait_for(job, _is_file_reply, mark, conventions.FILE_TIMEOUT_S + 1.0)
             if reply is None:
-                raise JobFailed(f"no answer after uploading {slot}: the controller did not say OK")
+                raise JobFailed(
+                    Text(
+                        f"no answer after uploading {slot}: the controller did not say OK",
+                        f"上传 {slot} 后没有应答：控制器没有回复 OK",
+                    )
+                )
             if isinstance(reply, ErrorReply):
-                raise JobFailed(f"the controller refused the upload to {slot}: ERR {reply.detail}")
+                raise JobFailed(
+                    Text(
+                        f"the controller refused the upload to {slot}: ERR {reply.detail}",
+                        f"控制器拒绝了上传到 {slot}：ERR {reply.detail}",
+                    )
+                )
             verified = False
             if verify:
                 back = _read(session, job, slot, len(body_bytes))
@@ -102,7 +113,9 @@ def _follow(session: Session, job: Job, ticket: int, total: int) -> None:
         if job.cancelled:
             link.cancel(ticket)
             # The controller drops the incomplete body after its timeout and keeps the old slot.
-            raise JobCancelled("upload cancelled: the slot keeps what it held before")
+            raise JobCancelled(
+                Text("upload cancelled: the slot keeps what it held before", "上传已取消：文件槽保持原有内容")
+            )
     session.progress(job, total, total)
 
 

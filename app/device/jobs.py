@@ -11,13 +11,22 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from app.device.events import JobFinished, JobKind, JobProgress, SessionEvent
+from app.findings import Text
 
 
-class JobCancelled(Exception):
+class _Explained(Exception):
+    """An exception whose message a technician reads, in English and Chinese; str() is the English."""
+
+    def __init__(self, message: Text | str) -> None:
+        self.text = message if isinstance(message, Text) else Text(message, message)
+        super().__init__(self.text.en)
+
+
+class JobCancelled(_Explained):
     """Raised inside a job when its cancel was asked for."""
 
 
-class JobFailed(Exception):
+class JobFailed(_Explained):
     """A job could not do what it was asked; the message says why, for the person who asked."""
 
 
@@ -39,7 +48,7 @@ class Job:
 
     def check_cancelled(self) -> None:
         if self._cancel.is_set():
-            raise JobCancelled(f"{self.kind.value} cancelled")
+            raise JobCancelled(Text(f"{self.kind.value} cancelled", "已取消"))
 
     def result(self, timeout: float | None = None) -> Any:
         """For worker threads and tests only: wait for the outcome (raises what the job raised)."""
@@ -78,7 +87,7 @@ class JobRunner:
             if item is not None:
                 job, _ = item
                 job.cancel()
-                self._finish(job, JobCancelled(f"{job.kind.value} cancelled"))
+                self._finish(job, JobCancelled(Text(f"{job.kind.value} cancelled", "已取消")))
 
     def stop(self, timeout: float = 2.0) -> None:
         self.cancel_all()
@@ -92,7 +101,7 @@ class JobRunner:
             self._current = job
             try:
                 if job.cancelled:
-                    raise JobCancelled(f"{job.kind.value} cancelled")
+                    raise JobCancelled(Text(f"{job.kind.value} cancelled", "已取消"))
                 result = work(job)
             except Exception as exc:  # every failure is reported as an event, never lost in a thread
                 self._finish(job, exc)
@@ -105,4 +114,5 @@ class JobRunner:
     def _finish(self, job: Job, exc: Exception) -> None:
         if not job.future.done():
             job.future.set_exception(exc)
-        self._emit(JobFinished(job.id, job.kind, False, str(exc)))
+        text = exc.text if isinstance(exc, _Explained) else Text(str(exc), str(exc))
+        self._emit(JobFinished(job.id, job.kind, False, text))

@@ -9,6 +9,7 @@ from app.device import conventions, protocol
 from app.device.jobs import Job, JobFailed
 from app.device.link import Origin
 from app.device.messages import ControlByte, Mode
+from app.findings import Text
 
 if TYPE_CHECKING:
     from app.device.session import Session
@@ -24,7 +25,12 @@ def change_mode(session: Session, job: Job, target: Mode) -> Mode:
     """Bring the controller to `target` and confirm it; returns the mode reached, raises JobFailed."""
     current = session.mode if session.mode is Mode.FILE else session.ask_mode(job)
     if current is None:
-        raise JobFailed("the controller does not answer 0x05: check the cable and that it is powered")
+        raise JobFailed(
+            Text(
+                "the controller does not answer 0x05: check the cable and that it is powered",
+                "控制器不应答 0x05：请检查串口线和电源",
+            )
+        )
     if current is target:
         return current
     if current is not Mode.IDLE:
@@ -37,7 +43,7 @@ def change_mode(session: Session, job: Job, target: Mode) -> Mode:
         link.send(protocol.control(ControlByte.FILE), Origin.USER)
         if session.ask_mode(job, _FILE_SILENCE_S) is not None:  # file mode is silent to 0x05
             session.resume_polling()
-            raise JobFailed("the controller did not enter file mode")
+            raise JobFailed(Text("the controller did not enter file mode", "控制器没有进入文件模式"))
         session.note_mode(Mode.FILE)
         session.resume_polling()
         return Mode.FILE
@@ -46,7 +52,12 @@ def change_mode(session: Session, job: Job, target: Mode) -> Mode:
     wanted = {target, Mode.IDLE} if target is Mode.RESET else {target}
     reached = _await_mode(session, job, wanted, conventions.MODE_CONFIRM_TIMEOUT_S)
     if reached is None:
-        raise JobFailed(f"the controller did not confirm {target.name.lower()} mode")
+        raise JobFailed(
+            Text(
+                f"the controller did not confirm {target.name.lower()} mode",
+                f"控制器没有确认进入 {target.name} 模式",
+            )
+        )
     return reached
 
 
@@ -55,7 +66,7 @@ def _leave(session: Session, job: Job, current: Mode) -> None:
     link = session.require_link()
     if current is Mode.RESET:
         if _await_mode(session, job, {Mode.IDLE}, _RESET_TIMEOUT_S) is None:
-            raise JobFailed("reset did not end in idle")
+            raise JobFailed(Text("reset did not end in idle", "复位没有回到空闲模式"))
         return
     if current in (Mode.RUN, Mode.HOMING):
         # 0x10 takes effect only after a 0x30 pause, once the arm has stopped: repeat it until idle.
@@ -66,12 +77,22 @@ def _leave(session: Session, job: Job, current: Mode) -> None:
             if session.ask_mode(job, _RETRY_S) is Mode.IDLE:
                 return
             job.check_cancelled()
-        raise JobFailed(f"the controller stayed in {current.name.lower()} mode after stop and 0x10")
+        raise JobFailed(
+            Text(
+                f"the controller stayed in {current.name.lower()} mode after stop and 0x10",
+                f"发送停止和 0x10 后控制器仍处于 {current.name} 模式",
+            )
+        )
     link.send(protocol.control(ControlByte.IDLE), Origin.USER)
     if current is Mode.FILE:
         session.note_mode(None)  # 0x05 answers again from here on
     if _await_mode(session, job, {Mode.IDLE}, conventions.MODE_CONFIRM_TIMEOUT_S) is None:
-        raise JobFailed(f"the controller did not leave {current.name.lower()} mode")
+        raise JobFailed(
+            Text(
+                f"the controller did not leave {current.name.lower()} mode",
+                f"控制器没有退出 {current.name} 模式",
+            )
+        )
 
 
 def _await_mode(session: Session, job: Job, wanted: set[Mode], timeout: float) -> Mode | None:

@@ -34,6 +34,7 @@ from app.device.jobs import Job, JobFailed, JobRunner
 from app.device.link import Link, LinkError, Origin, Traffic, open_serial
 from app.device.messages import ControlByte, Message, Mode, ModeReport, TeachPosition, ValueReply
 from app.device.positions import POSITION_QUERY_NAMES, JointPositions, PositionTracker
+from app.findings import Text
 from app.robot.kinematics.base import CartesianAxis
 from app.robot.params.model import RobotParameters
 
@@ -196,14 +197,16 @@ class Session:
         def work(job: Job) -> None:
             port = self._port
             if port is None or self._state is not SessionState.LOST:
-                raise JobFailed("nothing to reconnect")
+                raise JobFailed(Text("nothing to reconnect", "没有可重连的端口"))
             self._await_closed()
             try:
                 if device is not None and device != port.port:
                     port.port = device
                 port.open()
             except (serial.SerialException, OSError, ValueError) as exc:
-                raise JobFailed(f"{port.port} is not back yet: {exc}") from exc
+                raise JobFailed(
+                    Text(f"{port.port} is not back yet: {exc}", f"{port.port} 尚未恢复：{exc}")
+                ) from exc
             self._set_state(SessionState.CONNECTING)
             self._start_link(port)
 
@@ -449,7 +452,7 @@ class Session:
     def require_link(self) -> Link:
         link = self._link
         if link is None or not self._state.is_open:
-            raise JobFailed("not connected")
+            raise JobFailed(Text("not connected", "未连接"))
         return link
 
     def ask_mode(self, job: Job, timeout: float = 0.5) -> Mode | None:
@@ -486,7 +489,12 @@ class Session:
             )
             job.check_cancelled()
             if not isinstance(reply, ValueReply):
-                raise JobFailed(f"no reply to P={name} within {timeout:g} s")
+                raise JobFailed(
+                    Text(
+                        f"no reply to P={name} within {timeout:g} s",
+                        f"{timeout:g} 秒内没有收到 P={name} 的应答",
+                    )
+                )
             return reply
 
         return self.submit(JobKind.QUERY, work)
@@ -497,13 +505,18 @@ class Session:
         def work(job: Job) -> TeachPosition:
             link = self.require_link()
             mark = self.log.mark()
-            link.send_urgent(protocol.stop_line(), Origin.USER)
+            link.send(protocol.stop_line(), Origin.USER)  # in order: after lines sent before it
             reply = self.log.wait_for(
                 lambda m: isinstance(m, TeachPosition), mark, timeout, lambda: job.cancelled
             )
             job.check_cancelled()
             if not isinstance(reply, TeachPosition):
-                raise JobFailed(f"no teach position within {timeout:g} s: is the controller in debug mode?")
+                raise JobFailed(
+                    Text(
+                        f"no teach position within {timeout:g} s: is the controller in debug mode?",
+                        f"{timeout:g} 秒内没有收到示教位置：控制器是否处于调试模式？",
+                    )
+                )
             return reply
 
         return self.submit(JobKind.TEACH, work)

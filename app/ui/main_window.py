@@ -16,7 +16,7 @@ from PySide6.QtWidgets import (
 )
 
 from app import __version__
-from app.device.events import JobFinished
+from app.device.events import JobFinished, JobKind
 from app.device.messages import Mode
 from app.ui import settings as keys
 from app.ui.connect_bar import ConnectBar
@@ -25,6 +25,7 @@ from app.ui.connection_status import ConnectionStatus
 from app.ui.context import StudioContext
 from app.ui.device_panel import DevicePanel
 from app.ui.jog_panel import JogPanel
+from app.ui.language import message_language
 from app.ui.position_panel import PositionPanel
 from app.ui.safety_panel import SafetyPanel
 from app.ui.speed_panel import SpeedPanel
@@ -202,7 +203,19 @@ class MainWindow(QMainWindow):
     def _on_job_finished(self, event: JobFinished) -> None:
         if not event.ok:
             text = self.tr("{job} failed: {error}")
-            self._message.setText(text.format(job=event.kind.value, error=event.error))
+            error = event.error.pick(message_language())
+            self._message.setText(text.format(job=self._job_name(event.kind), error=error))
+
+    def _job_name(self, kind: JobKind) -> str:
+        return {
+            JobKind.CONNECT: self.tr("Connecting"),
+            JobKind.RECONNECT: self.tr("Reconnecting"),
+            JobKind.MODE_CHANGE: self.tr("The mode change"),
+            JobKind.UPLOAD: self.tr("The upload"),
+            JobKind.READ_BACK: self.tr("The read-back"),
+            JobKind.QUERY: self.tr("The query"),
+            JobKind.TEACH: self.tr("Teaching"),
+        }[kind]
 
     @Slot(str)
     def _insert_taught_line(self, line: str) -> None:

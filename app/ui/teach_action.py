@@ -13,6 +13,7 @@ from app.device.messages import Mode, TeachForm, TeachPosition
 from app.robot.kinematics.base import Pose
 from app.ui import settings as keys
 from app.ui.context import StudioContext
+from app.ui.language import message_language
 
 
 class TeachAction(QObject):
@@ -84,7 +85,8 @@ class TeachAction(QObject):
         if job is None:
             return
         if not event.ok:
-            self.failed.emit(self.tr("Teach failed: {error}").format(error=event.error))
+            error = event.error.pick(message_language())
+            self.failed.emit(self.tr("Teach failed: {error}").format(error=error))
             return
         position = job.future.result(0)
         line = self.program_line(position) if isinstance(position, TeachPosition) else None
