@@ -209,9 +209,10 @@ class Link:
             return self._queue.popleft()
 
     def _write(self, data: bytes, origin: Origin) -> None:
-        self._port.write(data)
+        # Recorded as the bytes go to the port, before a fast answer can be recorded ahead of them.
         if self._on_traffic is not None:
             self._on_traffic(Traffic(self._clock(), Direction.OUT, data, origin))
+        self._port.write(data)
 
     def _write_loop(self) -> None:
         try:

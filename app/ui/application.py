@@ -7,7 +7,6 @@ from importlib.resources import as_file
 from pathlib import Path
 from urllib.parse import quote
 
-import platformdirs
 from PySide6.QtCore import QCoreApplication, QLocale, Qt, QTranslator
 from PySide6.QtWidgets import QApplication
 
@@ -22,9 +21,7 @@ from app.ui.main_window import MainWindow
 from app.ui.robot_model import RobotModel
 from app.ui.session_bridge import SessionBridge
 from app.ui.settings import Settings
-
-APP_NAME = "RobotAnno Studio"
-ORGANISATION = "RobotAnno"
+from app.ui.user_folders import APP_NAME, ORGANISATION, data_folder
 
 
 def simulator_url(state_dir: Path) -> str:
@@ -75,7 +72,7 @@ def build_context(settings: Settings | None = None) -> StudioContext:
 def build_window(context: StudioContext, connect: str | None = None) -> MainWindow:
     """The window for a context; connects at once where `connect` names a URL (`sim://`: the built-in
     simulated controller with its state in the user's data folder)."""
-    state = Path(platformdirs.user_data_dir(APP_NAME, ORGANISATION)) / "simulator"
+    state = data_folder() / "simulator"
     state.mkdir(parents=True, exist_ok=True)
     sim_url = simulator_url(state)
     window = MainWindow(context, sim_url)

@@ -22,6 +22,7 @@ from app.ui import settings as keys
 from app.ui.connect_bar import ConnectBar
 from app.ui.connection_controller import ConnectionController
 from app.ui.connection_status import ConnectionStatus
+from app.ui.console_panel import ConsolePanel
 from app.ui.context import StudioContext
 from app.ui.device_panel import DevicePanel
 from app.ui.jog_panel import JogPanel
@@ -32,7 +33,7 @@ from app.ui.speed_panel import SpeedPanel
 from app.ui.teach_action import insert_taught_line
 from app.widgets.mode_buttons import mode_name
 
-_LAYOUT_VERSION = 2  # bump when docks are added or renamed, so an old saved layout is not applied
+_LAYOUT_VERSION = 3  # bump when docks are added or renamed, so an old saved layout is not applied
 
 
 class MainWindow(QMainWindow):
@@ -69,6 +70,9 @@ class MainWindow(QMainWindow):
         self._add_dock(self.tr("Position"), "position_dock", self.position_panel, right)
         self._add_dock(self.tr("Speed"), "speed_dock", self.speed_panel, right)
         self._add_dock(self.tr("Safety"), "safety_dock", self.safety_panel, right)
+        self.console = ConsolePanel(context, self)
+        bottom = Qt.DockWidgetArea.BottomDockWidgetArea
+        self._add_dock(self.tr("Console"), "console_dock", self.console, bottom)
         self.tabifyDockWidget(self.docks["speed_dock"], self.docks["safety_dock"])
         self.docks["speed_dock"].raise_()
 
@@ -170,6 +174,7 @@ class MainWindow(QMainWindow):
             self.view_menu.addAction(dock.toggleViewAction())
 
         self.help_menu = bar.addMenu(self.tr("&Help"))
+        self.help_menu.addAction(self.console.open_log_folder_action)
         self.help_menu.addAction(self._action(self.tr("&About RobotAnno Studio"), self.show_about))
 
     def add_panel_dock(self, title: str, name: str, widget: QWidget, area: Qt.DockWidgetArea) -> QDockWidget:
@@ -223,5 +228,6 @@ class MainWindow(QMainWindow):
 
     def closeEvent(self, event: QCloseEvent) -> None:
         self.jog_panel.stop_all_motion()  # a held jog never outlives the window
+        self.console.shutdown()
         self.save_layout()
         super().closeEvent(event)

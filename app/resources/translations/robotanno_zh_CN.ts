@@ -68,6 +68,109 @@
     </message>
 </context>
 <context>
+    <name>ConsolePanel</name>
+    <message>
+        <source>{command} names no control byte: use one of {names}, or a value such as !0x05</source>
+        <translation>{command} 不是控制字节：请用 {names} 之一，或写出数值，如 !0x05</translation>
+    </message>
+    <message>
+        <source>Hide polls</source>
+        <translation>隐藏轮询</translation>
+    </message>
+    <message>
+        <source>Hide the mode queries (0x05) and position queries sent by polling, and their answers</source>
+        <translation>隐藏轮询发送的模式查询（0x05）和位置查询，以及它们的应答</translation>
+    </message>
+    <message>
+        <source>Hex</source>
+        <translation>十六进制</translation>
+    </message>
+    <message>
+        <source>Show the raw bytes in hexadecimal</source>
+        <translation>以十六进制显示原始字节</translation>
+    </message>
+    <message>
+        <source>Find</source>
+        <translation>查找</translation>
+    </message>
+    <message>
+        <source>Find previous (Shift+F3)</source>
+        <translation>查找上一个（Shift+F3）</translation>
+    </message>
+    <message>
+        <source>Find next (F3)</source>
+        <translation>查找下一个（F3）</translation>
+    </message>
+    <message>
+        <source>Line to send, e.g. P=VE; a control byte with !, e.g. !DEBUG, !0x05, !STOP</source>
+        <translation>要发送的行，如 P=VE；控制字节前加 !，如 !DEBUG、!0x05、!STOP</translation>
+    </message>
+    <message>
+        <source>Send</source>
+        <translation>发送</translation>
+    </message>
+    <message>
+        <source>Save console…</source>
+        <translation>保存控制台…</translation>
+    </message>
+    <message>
+        <source>Save the records shown to a text file</source>
+        <translation>将显示的记录保存为文本文件</translation>
+    </message>
+    <message>
+        <source>Clear console</source>
+        <translation>清空控制台</translation>
+    </message>
+    <message>
+        <source>Find in console</source>
+        <translation>在控制台中查找</translation>
+    </message>
+    <message>
+        <source>Find next</source>
+        <translation>查找下一个</translation>
+    </message>
+    <message>
+        <source>Find previous</source>
+        <translation>查找上一个</translation>
+    </message>
+    <message>
+        <source>The traffic log cannot be written: {error}</source>
+        <translation>无法写入通信日志：{error}</translation>
+    </message>
+    <message>
+        <source>{line} runs until stopped, and soft limits are off in the controller: use the jog panel</source>
+        <translation>{line} 会一直运动到被停止，而控制器的软限位已关闭：请使用点动面板</translation>
+    </message>
+    <message>
+        <source>Not sent: {reason}</source>
+        <translation>未发送：{reason}</translation>
+    </message>
+    <message>
+        <source>Not sent: not connected</source>
+        <translation>未发送：未连接</translation>
+    </message>
+    <message>
+        <source>Save console</source>
+        <translation>保存控制台</translation>
+    </message>
+    <message>
+        <source>Text files (*.txt);;All files (*)</source>
+        <translation>文本文件 (*.txt);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Not saved: {error}</source>
+        <translation>未保存：{error}</translation>
+    </message>
+    <message>
+        <source>{count} records saved to {path}</source>
+        <translation>已将 {count} 条记录保存到 {path}</translation>
+    </message>
+    <message>
+        <source>Not found: {text}</source>
+        <translation>未找到：{text}</translation>
+    </message>
+</context>
+<context>
     <name>DevicePanel</name>
     <message>
         <source>Mode</source>
@@ -207,6 +310,203 @@
     </message>
 </context>
 <context>
+    <name>JogPad</name>
+    <message>
+        <source>Switch to debug mode</source>
+        <translation>切换到调试模式</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>步进</translation>
+    </message>
+    <message>
+        <source>Each click moves one step of the chosen size</source>
+        <translation>每点击一次移动一个所选步长</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>按住</translation>
+    </message>
+    <message>
+        <source>The arm moves while the button (or key) is held and stops when it is released</source>
+        <translation>按住按钮（或按键）时机械臂运动，松开即停止</translation>
+    </message>
+    <message>
+        <source>{size:g} ° / mm</source>
+        <translation>{size:g} ° / mm</translation>
+    </message>
+    <message>
+        <source>Step size: degrees for joints and turns, millimetres for X Y Z</source>
+        <translation>步长：关节和旋转为度，X Y Z 为毫米</translation>
+    </message>
+    <message>
+        <source>Jog:</source>
+        <translation>点动：</translation>
+    </message>
+    <message>
+        <source>Step:</source>
+        <translation>步长：</translation>
+    </message>
+    <message>
+        <source>Joints</source>
+        <translation>关节</translation>
+    </message>
+    <message>
+        <source>Cartesian</source>
+        <translation>直角坐标</translation>
+    </message>
+    <message>
+        <source>Keyboard jogging (the keys shown on the buttons, while the pad has focus)</source>
+        <translation>键盘点动（使用按钮上所示的按键，点动面板获得焦点时有效）</translation>
+    </message>
+    <message>
+        <source>Stop all motion</source>
+        <translation>停止所有运动</translation>
+    </message>
+    <message>
+        <source>Sends 0: every axis stops</source>
+        <translation>发送 0：所有轴停止</translation>
+    </message>
+    <message>
+        <source>{name} ({key})</source>
+        <translation>{name} ({key})</translation>
+    </message>
+    <message>
+        <source>Swing J{joint} repeatedly between 0° and {end}° (asks first; Stop ends it)</source>
+        <translation>J{joint} 在 0° 与 {end}° 之间往复摆动（先询问确认；按停止结束）</translation>
+    </message>
+    <message>
+        <source>Hold: sends {line} on press and J{joint}0 on release</source>
+        <translation>按住：按下时发送 {line}，松开时发送 J{joint}0</translation>
+    </message>
+    <message>
+        <source>Hold: sends {line} on press and 0 (stop all motion) on release</source>
+        <translation>按住：按下时发送 {line}，松开时发送 0（停止所有运动）</translation>
+    </message>
+    <message>
+        <source>Step: moves J{joint} by the step size (a relative G00 move)</source>
+        <translation>步进：J{joint} 移动一个步长（相对 G00 运动）</translation>
+    </message>
+    <message>
+        <source>moves the tool centre point {sign}{step} mm along {axis}</source>
+        <translation>工具中心点沿 {axis} 移动 {sign}{step} mm</translation>
+    </message>
+    <message>
+        <source>changes the angle {axis} of the tool by {sign}{step}°</source>
+        <translation>工具角度 {axis} 改变 {sign}{step}°</translation>
+    </message>
+    <message>
+        <source>Step: {what}. The target is computed from the current joints by forward kinematics, solved back to joints seeded at the current ones, refused when out of reach, and sent as an absolute G00 joint move</source>
+        <translation>步进：{what}。目标由当前关节角经正运动学算出，再以当前关节角为初值逆解为关节角，超出可达范围时拒绝，并以绝对 G00 关节运动发送</translation>
+    </message>
+    <message>
+        <source>Jogging works in debug mode only. Switch the controller to debug mode to jog.</source>
+        <translation>点动仅在调试模式下可用。请将控制器切换到调试模式后再点动。</translation>
+    </message>
+    <message>
+        <source>Not connected. Connect to a controller, then switch it to debug mode to jog.</source>
+        <translation>未连接。请先连接控制器，再切换到调试模式进行点动。</translation>
+    </message>
+</context>
+<context>
+    <name>JogPanel</name>
+    <message>
+        <source>Swing J{joint}</source>
+        <translation>J{joint} 往复摆动</translation>
+    </message>
+    <message>
+        <source>J{joint} will swing between 0° and {end}° again and again until you press Stop. Is the arm&apos;s whole path clear?</source>
+        <translation>J{joint} 将在 0° 与 {end}° 之间反复摆动，直到按下停止。机械臂的整个运动路径是否畅通无阻？</translation>
+    </message>
+    <message>
+        <source>A swing is running: press Stop first.</source>
+        <translation>往复摆动正在进行：请先按停止。</translation>
+    </message>
+    <message>
+        <source>The arm&apos;s position is not known yet: wait for the position readout, then jog again.</source>
+        <translation>尚不知道机械臂的位置：请等待位置显示后再点动。</translation>
+    </message>
+    <message>
+        <source>{line} refused: the arm cannot move that way from here (out of reach or at a soft limit)</source>
+        <translation>{line} 被拒绝：机械臂无法从当前位置向该方向运动（超出可达范围或已到软限位）</translation>
+    </message>
+    <message>
+        <source>Jogging {line}…</source>
+        <translation>正在点动 {line}…</translation>
+    </message>
+    <message>
+        <source>{line} stopped.</source>
+        <translation>{line} 已停止。</translation>
+    </message>
+    <message>
+        <source>{line} stopped: a second jog key was pressed.</source>
+        <translation>{line} 已停止：按下了第二个点动键。</translation>
+    </message>
+    <message>
+        <source>{line} stopped: the jog pad lost the keyboard focus.</source>
+        <translation>{line} 已停止：点动面板失去了键盘焦点。</translation>
+    </message>
+    <message>
+        <source>{line} stopped: the window was deactivated.</source>
+        <translation>{line} 已停止：窗口失去了激活状态。</translation>
+    </message>
+    <message>
+        <source>{line} ended: disconnected.</source>
+        <translation>{line} 已结束：连接已断开。</translation>
+    </message>
+    <message>
+        <source>{line} stopped: held longer than {seconds:g} s.</source>
+        <translation>{line} 已停止：按住时间超过 {seconds:g} 秒。</translation>
+    </message>
+    <message>
+        <source>{line} stopped ahead of the soft limit.</source>
+        <translation>{line} 已在软限位之前停止。</translation>
+    </message>
+    <message>
+        <source>{line} stopped: the controller left debug mode.</source>
+        <translation>{line} 已停止：控制器已退出调试模式。</translation>
+    </message>
+    <message>
+        <source>{line} stopped: the jog pad was hidden.</source>
+        <translation>{line} 已停止：点动面板被隐藏。</translation>
+    </message>
+    <message>
+        <source>J{joint} {sign}{step} ° step sent.</source>
+        <translation>已发送 J{joint} {sign}{step} ° 步进。</translation>
+    </message>
+    <message>
+        <source>{line} step refused: the target lies out of the arm&apos;s reach.</source>
+        <translation>{line} 步进被拒绝：目标超出机械臂的可达范围。</translation>
+    </message>
+    <message>
+        <source>{line} step refused: it would turn a joint by more than {limit:g}° (another posture of the arm).</source>
+        <translation>{line} 步进被拒绝：某个关节需要转动超过 {limit:g}°（机械臂将换成另一种姿态）。</translation>
+    </message>
+    <message>
+        <source>{line} {step} {unit} step sent.</source>
+        <translation>已发送 {line} {step} {unit} 步进。</translation>
+    </message>
+    <message>
+        <source>J{joint} swinging: press Stop to end it.</source>
+        <translation>J{joint} 正在往复摆动：按停止结束。</translation>
+    </message>
+    <message>
+        <source>Controller: {text}</source>
+        <translation>控制器：{text}</translation>
+    </message>
+</context>
+<context>
+    <name>LogFolderOpener</name>
+    <message>
+        <source>Open log folder</source>
+        <translation>打开日志文件夹</translation>
+    </message>
+    <message>
+        <source>Show the folder of the traffic log, to send it to support</source>
+        <translation>打开通信日志所在的文件夹，以便发送给技术支持</translation>
+    </message>
+</context>
+<context>
     <name>LostBanner</name>
     <message>
         <source>Cancel</source>
@@ -244,8 +544,24 @@
         <translation>程序：示教点插入到光标处</translation>
     </message>
     <message>
+        <source>Jog</source>
+        <translation>点动</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>位置</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
         <source>Safety</source>
         <translation>安全</translation>
+    </message>
+    <message>
+        <source>Console</source>
+        <translation>控制台</translation>
     </message>
     <message>
         <source>&amp;File</source>
@@ -294,6 +610,34 @@
     <message>
         <source>Connection</source>
         <translation>连接</translation>
+    </message>
+    <message>
+        <source>Connecting</source>
+        <translation>连接</translation>
+    </message>
+    <message>
+        <source>Reconnecting</source>
+        <translation>重新连接</translation>
+    </message>
+    <message>
+        <source>The mode change</source>
+        <translation>模式切换</translation>
+    </message>
+    <message>
+        <source>The upload</source>
+        <translation>上传</translation>
+    </message>
+    <message>
+        <source>The read-back</source>
+        <translation>读取</translation>
+    </message>
+    <message>
+        <source>The query</source>
+        <translation>查询</translation>
+    </message>
+    <message>
+        <source>Teaching</source>
+        <translation>示教</translation>
     </message>
     <message>
         <source>Device</source>
@@ -377,6 +721,57 @@ Kinematics: {backend}</source>
     </message>
 </context>
 <context>
+    <name>PositionPanel</name>
+    <message>
+        <source>Joints</source>
+        <translation>关节</translation>
+    </message>
+    <message>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>pulses</source>
+        <translation>脉冲</translation>
+    </message>
+    <message>
+        <source>Tool centre point (forward kinematics)</source>
+        <translation>工具中心点（正运动学）</translation>
+    </message>
+    <message>
+        <source>Read positions</source>
+        <translation>读取位置</translation>
+    </message>
+    <message>
+        <source>Asks the controller for J1…J6 (P=J1 … P=J6)</source>
+        <translation>向控制器查询 J1…J6（P=J1 … P=J6）</translation>
+    </message>
+    <message>
+        <source>Joint line (G00 J1=… J6=…)</source>
+        <translation>关节指令（G00 J1=… J6=…）</translation>
+    </message>
+    <message>
+        <source>Cartesian line (G20 X= Y= Z= A= B= C= D=)</source>
+        <translation>直角坐标指令（G20 X= Y= Z= A= B= C= D=）</translation>
+    </message>
+    <message>
+        <source>The controller reported X Y Z; the joints are not known: our model is not checked.</source>
+        <translation>控制器报告了 X Y Z；关节角未知：未校核我们的运动学模型。</translation>
+    </message>
+    <message>
+        <source>Warning: the controller&apos;s Cartesian position differs from our forward kinematics by {distance} mm (controller X={cx} Y={cy} Z={cz}, ours X={ox} Y={oy} Z={oz}). The kinematic model may need adapting to this arm (protocol.md section 9).</source>
+        <translation>警告：控制器的直角坐标位置与我们的正运动学相差 {distance} mm（控制器 X={cx} Y={cy} Z={cz}，我们 X={ox} Y={oy} Z={oz}）。运动学模型可能需要按这台机械臂调整（protocol.md 第 9 节）。</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s Cartesian position matches our model ({distance} mm)</source>
+        <translation>控制器的直角坐标位置与我们的模型一致（{distance} mm）</translation>
+    </message>
+    <message>
+        <source>Taught: {line}</source>
+        <translation>已示教：{line}</translation>
+    </message>
+</context>
+<context>
     <name>SafetyPanel</name>
     <message>
         <source>Safety</source>
@@ -444,14 +839,123 @@ Kinematics: {backend}</source>
     </message>
 </context>
 <context>
-    <name>TrafficLog</name>
+    <name>SpeedControl</name>
     <message>
-        <source>Open log folder</source>
-        <translation type="unfinished"></translation>
+        <source> pulses/s</source>
+        <translation> 脉冲/秒</translation>
     </message>
     <message>
-        <source>Show the folder of the traffic log, to send it to support</source>
-        <translation type="unfinished"></translation>
+        <source> pulses/s²</source>
+        <translation> 脉冲/秒²</translation>
+    </message>
+    <message>
+        <source>not confirmed</source>
+        <translation>未确认</translation>
+    </message>
+    <message>
+        <source>confirming…</source>
+        <translation>正在确认…</translation>
+    </message>
+    <message>
+        <source>✔ confirmed</source>
+        <translation>✔ 已确认</translation>
+    </message>
+    <message>
+        <source>✘ controller has {value}</source>
+        <translation>✘ 控制器中为 {value}</translation>
+    </message>
+    <message>
+        <source>✘ no reply: not confirmed</source>
+        <translation>✘ 无应答：未确认</translation>
+    </message>
+</context>
+<context>
+    <name>SpeedPanel</name>
+    <message>
+        <source>Speed VE</source>
+        <translation>速度 VE</translation>
+    </message>
+    <message>
+        <source>Acceleration AC</source>
+        <translation>加速度 AC</translation>
+    </message>
+    <message>
+        <source>Deceleration DE</source>
+        <translation>减速度 DE</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>应用</translation>
+    </message>
+    <message>
+        <source>Send the preset&apos;s VE, AC and DE to the controller</source>
+        <translation>将预设的 VE、AC、DE 发送到控制器</translation>
+    </message>
+    <message>
+        <source>Save current values</source>
+        <translation>保存当前值</translation>
+    </message>
+    <message>
+        <source>Store the values shown above as this preset</source>
+        <translation>将上面显示的值保存为此预设</translation>
+    </message>
+    <message>
+        <source>Preset:</source>
+        <translation>预设：</translation>
+    </message>
+    <message>
+        <source>P commands are debug commands: switch to debug mode to change them.</source>
+        <translation>P 指令是调试指令：请切换到调试模式后再修改。</translation>
+    </message>
+    <message>
+        <source>Joint speed of the fastest joint, J{joint} ({pulses} pulses per revolution)</source>
+        <translation>最快关节 J{joint} 的关节速度（每圈 {pulses} 个脉冲）</translation>
+    </message>
+    <message>
+        <source>J{joint}: {value} {unit}</source>
+        <translation>J{joint}：{value} {unit}</translation>
+    </message>
+    <message>
+        <source>Slow</source>
+        <translation>慢速</translation>
+    </message>
+    <message>
+        <source>Normal</source>
+        <translation>正常</translation>
+    </message>
+    <message>
+        <source>Fast</source>
+        <translation>快速</translation>
+    </message>
+</context>
+<context>
+    <name>TeachAction</name>
+    <message>
+        <source>Teach point</source>
+        <translation>示教点</translation>
+    </message>
+    <message>
+        <source>Sends 0 (stop, report the position) and inserts the position as a program line (Ctrl+T)</source>
+        <translation>发送 0（停止并报告位置），并把该位置作为一行程序插入（Ctrl+T）</translation>
+    </message>
+    <message>
+        <source>Teach failed: {error}</source>
+        <translation>示教失败：{error}</translation>
+    </message>
+    <message>
+        <source>Teach failed: the controller&apos;s position {text} has no joint solution in our model</source>
+        <translation>示教失败：控制器的位置 {text} 在我们的模型中没有关节解</translation>
+    </message>
+</context>
+<context>
+    <name>TrafficView</name>
+    <message>
+        <source>Copy</source>
+        <translation>复制</translation>
+    </message>
+    <message>
+        <source>Copy the selected records as text</source>
+        <translation>将选中的记录复制为文本</translation>
     </message>
 </context>
 </TS>

@@ -1,0 +1,109 @@
+"""The traffic log a technician sends to support: rotating files in the user's log folder, written off the GUI
+thread, and the action that opens that folder."""
+
+from __future__ import annotations
+
+import logging
+import queue
+from collections.abc import Iterable
+from datetime import datetime
+from logging.handlers import QueueHandler, QueueListener, RotatingFileHandler
+from pathlib import Path
+
+from PySide6.QtCore import QObject, QUrl, Slot
+from PySide6.QtGui import QAction, QDesktopServices
+
+from app.ui.user_folders import log_folder
+
+LOG_FILE_NAME = "traffic.log"
+MAX_BYTES = 5 * 1024 * 1024
+BACKUP_COUNT = 5  # traffic.log.1 … traffic.log.5: 30 MB at most
+
+
+def default_log_folder() -> Path:
+    return log_folder()
+
+
+class TrafficLog:
+    """`write` only puts lines on a queue; a QueueListener thread writes them to `traffic.log`, rotating at
+    `max_bytes`. Call `stop` when the application ends (it writes what is queued, then closes the file).
+
+    Raises OSError where the folder cannot be created or the file opened."""
+
+    def __init__(self, folder: Path, max_bytes: int = MAX_BYTES, backup_count: int = BACKUP_COUNT) -> None:
+        self._folder = folder
+        folder.mkdir(parents=True, exist_ok=True)
+        self._file = RotatingFileHandler(
+            folder / LOG_FILE_NAME, maxBytes=max_bytes, backupCount=backup_count, encoding="utf-8"
+        )
+        self._file.setFormatter(logging.Formatter("%(message)s"))
+        self._queue: queue.SimpleQueue[logging.LogRecord] = queue.SimpleQueue()
+        # A logger of our own, outside logging's registry: no global state, no propagation to the root.
+        self._logger = logging.Logger("robotanno.traffic", logging.INFO)
+        self._logger.propagate = False
+        self._logger.addHandler(QueueHandler(self._queue))
+        self._listener: QueueListener | None = QueueListener(self._queue, self._file)
+        self._listener.start()
+        stamp = datetime.now().isoformat(sep=" ", timespec="seconds")
+        self._logger.info("=== RobotAnno Studio console started %s ===", stamp)
+
+    @property
+    def folder(self) -> Path:
+        return self._folder
+
+    @property
+    def path(self) -> Path:
+        return self._folder / LOG_FILE_NAME
+
+    @property
+    def running(self) -> bool:
+        return self._listener is not None
+
+    def write(self, lines: Iterable[str]) -> None:
+        """Queue lines (one record for the batch: the GUI thread formats nothing more than the join)."""
+        if self._listener is None:
+            return
+        text = "\n".join(lines)
+        if text:
+            self._logger.info("%s", text)
+
+    def flush(self) -> None:
+        """Wait until everything queued is in the file (for tests and before a technician sends it)."""
+        if self._listener is None:
+            return
+        self._listener.stop()
+        self._file.flush()
+        self._listener.start()
+
+    def stop(self) -> None:
+        """Write what is queued and close the file; later writes are dropped. Safe to call twice."""
+        listener, self._listener = self._listener, None
+        if listener is not None:
+            listener.stop()
+            self._file.close()
+
+
+class LogFolderOpener(QObject):
+    """The "Open log folder" action (the main window puts it in its Help menu)."""
+
+    def __init__(self, folder: Path, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self._folder = folder
+        self.action = QAction(self.tr("Open log folder"), self)
+        tip = self.tr("Show the folder of the traffic log, to send it to support")
+        self.action.setToolTip(tip)
+        self.action.setStatusTip(tip)
+        self.action.triggered.connect(self.open)
+
+    @property
+    def folder(self) -> Path:
+        return self._folder
+
+    @Slot()
+    def open(self) -> bool:
+        """Open the folder in the file manager; False where it cannot be created or shown."""
+        try:
+            self._folder.mkdir(parents=True, exist_ok=True)
+        except OSError:
+            return False
+        return QDesktopServices.openUrl(QUrl.fromLocalFile(str(self._folder)))
