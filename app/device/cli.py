@@ -20,7 +20,13 @@ from app.device.simulator.options import SimOptions
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    sim = sub.add_parser("sim", help="run the simulated controller on a TCP port or a pseudo-terminal")
+    sim = sub.add_parser(
+        "sim",
+        help="run the simulated controller on a TCP port or a pseudo-terminal",
+        description="Run the simulated controller on a TCP port or a pseudo-terminal.",
+        epilog=CONTROL_EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     add_sim_arguments(sim)
     sim.set_defaults(run=run_sim)
     ports = sub.add_parser("ports", help="list the serial ports of this machine")
@@ -33,6 +39,23 @@ def add_sim_arguments(parser: argparse.ArgumentParser) -> None:
     where.add_argument("--pty", action="store_true", help="serve on a pseudo-terminal (Linux, macOS)")
     parser.add_argument("--state", metavar="DIR", help="keep slots, parameters and position in DIR")
     parser.add_argument("--line-rate", action="store_true", help="limit both directions to 11,520 bytes/s")
+    parser.add_argument(
+        "--control",
+        metavar="HOST:PORT",
+        help="also listen on HOST:PORT for control commands that set inputs and HOME sensors "
+        "(`input 7 0`, `home 2 10.5`; see below)",
+    )
+
+
+CONTROL_EPILOG = (
+    "control port (--control HOST:PORT): one command a line, each answered OK or ERR <line>:\n"
+    "  input N 0|1        input i N (0-15) low (0: held, lamp lit) or high (1: open, the default);\n"
+    "                     a program waiting on `G06 I=PN.0` / `I=PN.1` goes on\n"
+    "  home J DEG|none    the HOME sensor of joint J (1-6) reads low within +-0.5 deg of DEG\n"
+    "                     (default: the power-on angle _rePosJ#); none: no sensor\n"
+    "  help               the list of commands\n"
+    "e.g. printf 'input 7 0\\n' | nc 127.0.0.1 PORT. The second line printed names the control port."
+)
 
 
 def _host_port(text: str) -> tuple[str, int] | None:
@@ -68,7 +91,22 @@ def run_sim(args: argparse.Namespace) -> int:
     elif sys.platform == "win32":
         print("sim: --pty needs Linux or macOS; use --tcp on Windows", file=sys.stderr)
         return 2
+    control_address = None
+    if args.control is not None:
+        control_address = _host_port(args.control)
+        if control_address is None:
+            print(f"sim: --control expects HOST:PORT, not {args.control!r}", file=sys.stderr)
+            return 2
     controller = make_controller(options)
+    control = None
+    if control_address is not None:
+        from app.device.simulator.control_server import ControlServer
+
+        try:
+            control = ControlServer(controller, *control_address)
+        except OSError as exc:
+            print(f"sim: cannot listen on {args.control}: {exc}", file=sys.stderr)
+            return 1
     from app.device.simulator.ticker import Ticker
 
     ticker = Ticker(controller)
@@ -80,6 +118,8 @@ def run_sim(args: argparse.Namespace) -> int:
         try:
             tcp = TcpServer(controller, address[0], address[1], options.line_rate)
         except OSError as exc:
+            if control is not None:
+                control.stop()
             print(f"sim: cannot listen on {args.tcp}: {exc}", file=sys.stderr)
             return 1
         host, port = tcp.address
@@ -95,10 +135,16 @@ def run_sim(args: argparse.Namespace) -> int:
         ticker.start()
         server.start()
         print(banner, flush=True)
+        if control is not None:
+            control.start()
+            host, port = control.address
+            print(f"control on {host}:{port}", flush=True)
         try:
             while not stop.wait(0.2):
                 pass
         finally:
+            if control is not None:
+                control.stop()
             server.stop()
             ticker.stop()
             controller.save_state()

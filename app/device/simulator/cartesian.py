@@ -86,50 +86,63 @@ class CartesianArm:
     ) -> tuple[float, ...] | None:
         return self._kin.cartesian_step(joints_deg, axis, rate, dt)
 
-    def line_move(
-        self,
-        start_deg: Sequence[float],
-        target: Pose,
-        unit_mm: float,
-        vp: float,
-        ve: float,
-        ac: float,
-        de: float,
-        pulses_per_rev: Sequence[int],
-        accelerate: bool,
-    ) -> PathMove | None:
-        """G21/G41: the TCP on a straight line (orientation turning evenly about one axis), every
-        `unit_mm` a point solved from the one before; the path runs at VP % of 100 mm/s, slower where a
-        joint would exceed VE. None where a point is out of reach."""
-        start = self.pose(start_deg)
+    def line_path(self, start: Pose, target: Pose, unit_mm: float) -> tuple[list[Pose], list[float], bool]:
+        """G21/G41: poses every `unit_mm` on the straight line from `start` to `target` (orientation turning
+        evenly about one axis), `start` first; their path coordinates; whether it is a pure turn of the tool
+        (then the coordinate is in degrees, one point per degree)."""
         p0 = np.array([start.x, start.y, start.z])
         p1 = np.array([target.x, target.y, target.z])
         r0 = _matrix(start)
         k, angle = _axis_angle(r0.T @ _matrix(target))
         length = float(np.linalg.norm(p1 - p0))
-        # a pure turn runs one point per degree, its path coordinate in degrees
-        extent = length if length > 1e-9 else math.degrees(angle)
+        turn = length <= 1e-9
+        extent = math.degrees(angle) if turn else length
         if extent <= 1e-9:
-            return PathMove([self._pulses(start_deg, pulses_per_rev)] * 2, [0.0, 0.0], ve, ac, de)
-        count = min(max(math.ceil(extent / (unit_mm if length > 1e-9 else 1.0)), 1), LINE_POINTS_MAX)
-        points = [self._pulses(start_deg, pulses_per_rev)]
-        seed = tuple(start_deg)
+            return [start, start], [0.0, 0.0], turn
+        count = min(max(math.ceil(extent / (1.0 if turn else unit_mm)), 1), LINE_POINTS_MAX)
+        poses = [start]
         for i in range(1, count + 1):
             f = i / count
             p = p0 + (p1 - p0) * f
             a, b, c = _abc(r0 @ _rotation(k, angle * f))
-            joints = self.solve(Pose(float(p[0]), float(p[1]), float(p[2]), a, b, c, target.d), seed)
+            poses.append(Pose(float(p[0]), float(p[1]), float(p[2]), a, b, c, target.d))
+        lengths = [extent * i / count for i in range(count + 1)]
+        lengths[-1] = extent
+        return poses, lengths, turn
+
+    def solve_path(self, start_deg: Sequence[float], poses: Sequence[Pose]) -> list[tuple[float, ...]] | None:
+        """Joint angles of each pose, each solved from the one before; None where one is out of reach."""
+        out = []
+        seed = tuple(start_deg)
+        for pose in poses:
+            joints = self.solve(pose, seed)
             if joints is None:
                 return None
-            points.append(self._pulses(joints, pulses_per_rev))
+            out.append(joints)
             seed = joints
-        step = extent / count
-        lengths = [step * i for i in range(count + 1)]
-        lengths[-1] = extent
+        return out
+
+    @staticmethod
+    def path_move(
+        points: Sequence[Sequence[float]],
+        lengths: Sequence[float],
+        full_rate: float,
+        vp: float,
+        ve: float,
+        ac: float,
+        de: float,
+        accelerate: bool,
+    ) -> PathMove:
+        """A path through `points` (pulses) at VP % of `full_rate` (mm/s, or °/s for a turn) along the
+        path coordinate `lengths`, slower where a joint would exceed VE; with AC/DE scaled to the path
+        where `accelerate`, else at speed at once (stopping with DE)."""
+        if lengths[-1] <= 1e-9:
+            return PathMove([points[0], points[0]], [0.0, 0.0], ve, ac, de)
         pulses_per_unit = max(
-            max(abs(b - a) for a, b in zip(p, q, strict=True)) / step for p, q in itertools.pairwise(points)
+            max(abs(b - a) for a, b in zip(p, q, strict=True)) / max(l1 - l0, 1e-12)
+            for (p, l0), (q, l1) in itertools.pairwise(zip(points, lengths, strict=True))
         )
-        speed = (100.0 if length > 1e-9 else 45.0) * vp / 100.0
+        speed = full_rate * vp / 100.0
         if pulses_per_unit > 0:
             speed = min(speed, ve / pulses_per_unit)
             unit_ac, unit_de = ac / pulses_per_unit, de / pulses_per_unit

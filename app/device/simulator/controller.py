@@ -11,13 +11,17 @@ from enum import Enum, auto
 
 from app.device import conventions
 from app.device.messages import ControlByte, Mode
+from app.device.simulator import commands as c
 from app.device.simulator.clock import Clock, ManualClock
 from app.device.simulator.file_mode import FileTransfer
-from app.device.simulator.line_executor import LineExecutor, SerialLineExecutor
+from app.device.simulator.line_executor import DebugExecutor
 from app.device.simulator.machine import Deferred, Machine
 from app.device.simulator.motion import Activity
-from app.device.simulator.slots import INI, Slot, all_slots, parse_slot_name
+from app.device.simulator.program_runner import PROGRAM_STEPS_PER_TICK, ProgramRunner, StepEvent
+from app.device.simulator.slots import HOMING, INI, RUN_FILE, Slot, all_slots, parse_slot_name
 from app.device.simulator.store import MemoryStore, StateStore, StoredFile, parameter_values
+from app.program.parsed import Program
+from app.program.parser import parse_program
 from app.robot.params.document import ParamDocument, vendor_document
 from app.robot.params.model import ParameterError, RobotParameters
 
@@ -56,7 +60,6 @@ class SimulatedController:
         clock: Clock | None = None,
         *,
         step_s: float = STEP_S,
-        executor_factory: Callable[[Machine, Callable[[bytes], None]], LineExecutor] = SerialLineExecutor,
     ) -> None:
         self.lock = threading.RLock()
         self._store: StateStore = store if store is not None else MemoryStore()
@@ -67,16 +70,17 @@ class SimulatedController:
         self._slots: dict[Slot, StoredFile] = {}
         self._load_flash()
         self.machine = Machine(self._flash_params, self._load_pulses(), self._send_text)
-        self._executor = executor_factory(self.machine, self._send)
+        self._debug = DebugExecutor(self.machine, self._send)
+        self._programs: dict[Slot, tuple[bytes, Program]] = {}
+        self._runner = ProgramRunner(self.machine, self._send_text, self._run_file, lambda: self._time)
+        self._budget = PROGRAM_STEPS_PER_TICK
         self._files = FileTransfer(_FlashAccess(self._slots, self._write_file), self._send)
         self._mode = Mode.IDLE
         self._line = bytearray()
         self._queue: deque[bytes] = deque()
         self._current: Activity | None = None
-        self._current_line: bytes | None = None
         self._pause: Pause | None = None
         self._interrupted: Activity | None = None
-        self._interrupted_line: bytes | None = None
         self._continue_requested = False
         self._teach_pending = False
         self._reset_move: Activity | None = None
@@ -180,14 +184,27 @@ class SimulatedController:
             return None if key is None else self._slots.get(key)
 
     def set_input(self, index: int, level: bool) -> None:
-        """Input pin i00…i15 high (True) or low."""
+        """Input pin i00…i15 high (True: open, lamp dark, reads 1) or low (held, lamp lit, reads 0); a
+        program waiting on it goes on at once."""
+        if not 0 <= index < len(self.machine.pins.inputs):
+            raise ValueError(f"input {index} does not exist: i00 … i15")
         with self.lock:
-            self.machine.pins.inputs[index] = level
+            self.machine.pins.inputs[index] = bool(level)
+            self._after_change()
 
-    def set_home_sensor(self, joint: int, level: bool) -> None:
-        """HOME sensor of joint 1…6 (HM0…HM5)."""
+    def set_home_position(self, joint: int, degrees: float | None) -> None:
+        """Where the HOME sensor of joint 1…6 (HM0…HM5) reads low: within ±0.5° of `degrees` (None: no
+        sensor, never found). By default at the power-on angle `_rePosJ#`."""
+        if not 1 <= joint <= len(self.machine.pins.home_positions):
+            raise ValueError(f"joint {joint} does not exist: J1 … J6")
         with self.lock:
-            self.machine.pins.home_sensors[joint - 1] = level
+            self.machine.pins.home_positions[joint - 1] = degrees
+
+    @property
+    def com2_sent(self) -> list[bytes]:
+        """What programs sent on serial port 2 (`G09 COM2=…`, `G09 COM2 10H`), oldest first."""
+        with self.lock:
+            return list(self.machine.com2)
 
     # --- time ---------------------------------------------------------------------------------
     def advance(self, seconds: float) -> None:
@@ -213,6 +230,7 @@ class SimulatedController:
             self._time = t
 
     def _tick(self, dt: float) -> None:
+        self._budget = PROGRAM_STEPS_PER_TICK
         self.machine.step(dt)
         if self._mode is Mode.FILE:
             self._files.tick(self._time)
@@ -272,9 +290,13 @@ class SimulatedController:
             self._mode = Mode.IDLE
         elif mode in (Mode.RUN, Mode.HOMING) and self._pause is not None and self.machine.at_rest:
             # [convention] only once paused with 0x30 and every axis has come to rest; else ignored
-            self._drop_lines()
-            self._pause = None
-            self._mode = Mode.IDLE
+            self._go_idle()
+
+    def _go_idle(self) -> None:
+        self._drop_lines()
+        self._pause = None
+        self._runner.load(None)
+        self._mode = Mode.IDLE
 
     def _enter(self, mode: Mode) -> None:
         self._line.clear()
@@ -285,6 +307,10 @@ class SimulatedController:
             self._reset_move = move
         if mode is Mode.FILE:
             self._files.reset()
+        # [convention] a slot that holds no program (or only blank and comment lines) runs nothing: the
+        # mode stays, serial lines run
+        slot = {Mode.RUN: RUN_FILE, Mode.HOMING: HOMING}.get(mode)
+        self._runner.load(self._program(slot) if slot is not None else None)
         self._mode = mode
 
     def _on_stop(self, pause: Pause) -> None:
@@ -296,7 +322,7 @@ class SimulatedController:
         elif mode in (Mode.RUN, Mode.HOMING):
             current = self._current
             if current is not None and not current.finished and self._pause is None:
-                self._interrupted, self._interrupted_line = current, self._current_line
+                self._interrupted = current
             self._pause = pause
             self._continue_requested = False
             self.machine.stop_all()
@@ -308,10 +334,9 @@ class SimulatedController:
 
     def _drop_lines(self) -> None:
         self._queue.clear()
+        self._runner.drop_injected()
         self._current = None
-        self._current_line = None
         self._interrupted = None
-        self._interrupted_line = None
         self._continue_requested = False
 
     # --- what follows any change --------------------------------------------------------------
@@ -333,27 +358,78 @@ class SimulatedController:
     def _continue(self) -> None:
         self._continue_requested = False
         pause, self._pause = self._pause, None
-        interrupted, line = self._interrupted, self._interrupted_line
-        self._interrupted, self._interrupted_line = None, None
+        interrupted, self._interrupted = self._interrupted, None
+        self._current = None
         if pause is not Pause.REPEAT or interrupted is None:
-            self._current = None
-        elif isinstance(interrupted, Deferred):
+            return
+        if isinstance(interrupted, Deferred):
             # [convention] a move runs again to the same target (a relative move is not added twice)
             self._current = interrupted.remaining()
             self.machine.engine.start(self._current)
-        elif line is not None:
-            self._current = self._executor.execute(line, self._mode)
+        else:
+            self._runner.rewind()  # a wait or a seek runs again from its start
 
     def _run_lines(self) -> None:
-        while (
-            self._queue
-            and self._mode in (Mode.DEBUG, Mode.RUN, Mode.HOMING)
-            and self._pause is None
-            and (self._current is None or self._current.finished)
-        ):
-            line = self._queue.popleft()
-            self._current_line = line
-            self._current = self._executor.execute(line, self._mode)
+        """Debug commands, serial program lines and the program's instructions, each once what the one
+        before started has finished: serial lines go first, at the next instruction boundary."""
+        runner = self._runner
+        while self._mode in (Mode.DEBUG, Mode.RUN, Mode.HOMING) and self._pause is None:
+            current = self._current
+            if current is not None:
+                if not current.finished:
+                    return
+                self._current = None
+                if runner.finished(current) and self._mode is not Mode.DEBUG:
+                    self._pause = Pause.SKIP
+                    return
+            program_mode = self._mode is not Mode.DEBUG
+            if not program_mode and not runner.has_injected:
+                if not self._queue:
+                    return
+                line = self._queue.popleft()
+                command = c.parse_debug_line(line)
+                if command is not None:
+                    self._current = self._debug.execute(command, line)
+                    continue
+                runner.inject(line)
+            if program_mode:
+                while self._queue:
+                    runner.inject(self._queue.popleft())
+                if not runner.has_injected:
+                    if runner.empty or self._budget <= 0:
+                        return
+                    self._budget -= 1
+            stepped = runner.step(program_mode)
+            match stepped.event:
+                case StepEvent.ACTIVITY:
+                    self._current = stepped.activity
+                case StepEvent.PAUSE:
+                    self._pause = Pause.SKIP
+                case StepEvent.EXIT:
+                    self.machine.stop_all()
+                    self._go_idle()
+                case StepEvent.END:
+                    if self._mode is Mode.HOMING:
+                        self._go_idle()  # homing ends in idle by itself
+                    else:
+                        runner.restart()  # run mode starts its file again
+
+    # --- programs in slots --------------------------------------------------------------------
+    def _program(self, slot: Slot) -> Program | None:
+        """What `slot` holds, parsed (the same object while the slot is unchanged); None where empty."""
+        stored = self._slots.get(slot)
+        if stored is None:
+            return None
+        cached = self._programs.get(slot)
+        if cached is not None and cached[0] is stored.body:
+            return cached[1]
+        program = parse_program(stored.body.decode(conventions.WIRE_ENCODING_DEFAULT, errors="replace"))
+        self._programs[slot] = (stored.body, program)
+        return program
+
+    def _run_file(self, index: int) -> Program | None:
+        program = self._program(Slot.run(index))
+        return program if program is not None and any(line.instructions for line in program.lines) else None
 
     def _leave_file_mode_if_done(self) -> None:
         if self._files.wants_idle:
@@ -371,6 +447,7 @@ class SimulatedController:
         self._line.clear()
         self._drop_lines()
         self._pause = None
+        self._runner.load(None)
         self._teach_pending = False
         self._reset_move = None
         self._mode = Mode.IDLE

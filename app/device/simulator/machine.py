@@ -5,12 +5,15 @@ Refusals are answered here (`ERR SERVO OFF`, `ALM LIMIT J2+`); modes are the con
 from __future__ import annotations
 
 import math
+from collections import deque
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 from app.device import conventions
+from app.device.simulator.capture import InputCapture
 from app.device.simulator.cartesian import CartesianArm, CartesianJog, make_cartesian_arm
-from app.device.simulator.commands import CartesianCode, Operand, Setting, Speed
+from app.device.simulator.commands import CartesianCode, Setting, Speed
+from app.device.simulator.homing import HomeSeek, InputWait
 from app.device.simulator.motion import (
     Activity,
     CartesianLimitReached,
@@ -22,10 +25,12 @@ from app.device.simulator.motion import (
     Wait,
 )
 from app.device.simulator.registers import IoPins, Registers
+from app.program.arc import arc_path
 from app.robot.kinematics.base import CartesianAxis, Pose
 from app.robot.params.model import DH, JOINTS, RobotParameters
 
 SWING_END_DEG = 90.0
+COM2_LOG_MAX = 1000
 Reply = Callable[[str | bytes], None]  # text, or raw bytes where a line is echoed
 
 
@@ -103,6 +108,10 @@ class Machine:
         self.registers = Registers()
         self.registers.reset(params)
         self.pins = IoPins()
+        self.pins.home_positions = list(params.power_on_angles)
+        self.capture = InputCapture()
+        self.memory: dict[int, int | float] = {}  # G30 memory words by U address (RAM)
+        self.com2: deque[bytes] = deque(maxlen=COM2_LOG_MAX)  # what went out on serial port 2, in order
         self.engine = MotionEngine(pulses)
         self._reply = reply
         self._arm: CartesianArm | None = make_cartesian_arm(params)
@@ -127,6 +136,7 @@ class Machine:
         self.settings = LiveSettings.from_parameters(params)
         self.registers.reset(params)
         self.pins.reset_outputs()
+        self.memory.clear()
         self.engine.positions = list(self.to_pulses(params.power_on_angles))
         self._arm = make_cartesian_arm(params)
 
@@ -142,11 +152,6 @@ class Machine:
         self._arm = make_cartesian_arm(params)
 
     # --- values -------------------------------------------------------------------------------
-    def value_of(self, operand: Operand) -> float:
-        if operand.register is not None:
-            return float(self.registers[operand.register])
-        return float(operand.number or 0.0)
-
     def query(self, name: str) -> str:
         """Reply to `P=NAME` (NAME one of commands.QUERY_NAMES)."""
         s, dh = self.settings, self.params.dh
@@ -303,6 +308,12 @@ class Machine:
     def cartesian_available(self) -> bool:
         return self._arm is not None
 
+    @property
+    def pose(self) -> Pose:
+        """The TCP pose where the arm stands (only where `cartesian_available`)."""
+        assert self._arm is not None
+        return self._arm.pose(self.joints_deg)
+
     def cartesian_jog(self, axis: CartesianAxis, direction: int) -> bool:
         """False where there is no kinematics to jog with."""
         arm = self._arm
@@ -318,7 +329,8 @@ class Machine:
         return True
 
     def move_cartesian(self, code: CartesianCode, pose: Pose, original: bytes) -> Activity | None:
-        """G20/G40 point to point (IK of the target, then a joint move), G21/G41 straight line."""
+        """G20/G40 point to point (IK of the target, then a joint move), G21/G41 straight line. A target or
+        a point of the line out of reach is answered `ERR <original>`."""
         arm = self._arm
         if arm is None or self.servo_refuses():
             return None
@@ -330,21 +342,95 @@ class Machine:
             return self.move_joints(solved, accelerate=code is CartesianCode.G20)
         if self._refuse_beyond_limits(solved):
             return None
+        start_deg = self.joints_deg
+        poses, lengths, turn = arm.line_path(arm.pose(start_deg), pose, self.settings.unit_mm)
+        full = conventions.CARTESIAN_JOG_DEG_S if turn else conventions.CARTESIAN_JOG_MM_S
+        return self._path(start_deg, poses, lengths, full, code is CartesianCode.G41, original)
+
+    def move_arc(self, second: Pose, third: Pose, degrees: float | None, original: bytes) -> Activity | None:
+        """`G06 DEGREE=`: the three-point arc from where the arm stands, at the speed of a G41 line. No
+        circle through the points, or a point of the arc out of reach: `ERR <original>`."""
+        arm = self._arm
+        if arm is None:
+            self._reply(conventions.ERR_PREFIX.encode("ascii") + original)
+            return None
+        if self.servo_refuses():
+            return None
+        start_deg = self.joints_deg
+        path = arc_path(arm.pose(start_deg), second, third, degrees, self.settings.unit_mm)
+        if path is None:
+            self._reply(conventions.ERR_PREFIX.encode("ascii") + original)
+            return None
+        return self._path(start_deg, list(path.poses), list(path.lengths), conventions.CARTESIAN_JOG_MM_S,
+                          True, original)  # fmt: skip
+
+    def _path(
+        self,
+        start_deg: Sequence[float],
+        poses: Sequence[Pose],
+        lengths: Sequence[float],
+        full_rate: float,
+        accelerate: bool,
+        original: bytes,
+    ) -> Activity | None:
+        arm = self._arm
+        assert arm is not None
+        solved = arm.solve_path(start_deg, poses[1:])
+        if solved is None:
+            self._reply(conventions.ERR_PREFIX.encode("ascii") + original)
+            return None
+        if solved and self._refuse_beyond_limits(solved[-1]):
+            return None
+        points = [self.to_pulses(start_deg), *(self.to_pulses(j) for j in solved)]
         s = self.settings
-        ppr = self.params.pulses_per_rev
-        accelerate = code is CartesianCode.G41
-        unit = s.unit_mm
+        vp, ve, ac, de = s.vp, s.ve, s.ac, s.de
 
         def build(start: Sequence[float]) -> Activity | None:
-            start_deg = [p * 360.0 / ppr[j] for j, p in enumerate(start)]
-            return arm.line_move(start_deg, pose, unit, s.vp, s.ve, s.ac, s.de, ppr, accelerate)
+            # from where the arm really stands when the path may start
+            return arm.path_move([tuple(start), *points[1:]], lengths, full_rate, vp, ve, ac, de, accelerate)
 
         move = Deferred(build)
         self.engine.start(move)
         return move
 
+    # --- homing and inputs --------------------------------------------------------------------
+    def port_level(self, port: int) -> bool:
+        """P0–P15 inputs, P16–P21 HOME sensors HM0–HM5, P22–P27 limit switches, P28–P31 drive alarms."""
+        pins = self.pins
+        if port < 16:
+            return pins.inputs[port]
+        if port < 22:
+            return pins.home_level(port - 15, self.joints_deg[port - 16])
+        if port < 28:
+            return pins.limit_switches[port - 22]
+        return pins.drive_alarms[port - 28]
+
+    def port_levels(self) -> list[bool]:
+        return [self.port_level(p) for p in range(32)]
+
+    def wait_for_input(self, port: int, high: bool) -> Activity:
+        activity = InputWait(lambda: self.port_level(port), high)
+        self.engine.start(activity)
+        return activity
+
+    def seek_home(self, joint: int, direction: int, until_high: bool) -> HomeSeek | None:
+        """`G06 REPOS`; None where the servo is off (answered)."""
+        if self.servo_refuses():
+            return None
+        ppr = self.params.pulses_per_rev[joint - 1]
+        pins = self.pins
+
+        def sensor(pulses: float) -> bool:
+            return pins.home_level(joint, pulses * 360.0 / ppr)
+
+        s = self.settings
+        seek = HomeSeek(joint, direction, until_high, sensor, s.ve, s.ac, s.de, ppr, self._limits_pulses)
+        self.engine.start(seek)
+        return seek
+
     # --- time ---------------------------------------------------------------------------------
     def step(self, dt: float) -> None:
+        self.capture.step(dt, self.registers, self.pins.inputs)
         for event in self.engine.step(dt):
             if isinstance(event, LimitReached):
                 self._reply(conventions.format_limit_alarm(event.joint, event.side))

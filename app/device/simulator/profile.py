@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from app.robot.motion_time import trapezoid_phases
+
 
 @dataclass(frozen=True, slots=True)
 class Segment:
@@ -49,21 +51,11 @@ class Profile:
     def trapezoid(distance: float, vmax: float, accel: float, decel: float, start: float = 0.0) -> Profile:
         """Rest to rest over `distance` ≥ 0: accelerate, cruise at `vmax`, decelerate; a triangle where the
         distance is too short to reach `vmax`. An infinite acceleration is a jump in speed."""
-        if distance <= 0.0:
+        phases = trapezoid_phases(distance, vmax, accel, decel)
+        if phases.total_time == 0.0:
             return Profile((), start)
-        ramp_up = 0.0 if math.isinf(accel) else vmax * vmax / (2.0 * accel)
-        ramp_down = 0.0 if math.isinf(decel) else vmax * vmax / (2.0 * decel)
-        peak = vmax
-        if ramp_up + ramp_down > distance:
-            # triangle: the peak speed where both ramps together cover the distance
-            inv = (0.0 if math.isinf(accel) else 1.0 / accel) + (0.0 if math.isinf(decel) else 1.0 / decel)
-            peak = math.sqrt(2.0 * distance / inv)
-            ramp_up = 0.0 if math.isinf(accel) else peak * peak / (2.0 * accel)
-            ramp_down = distance - ramp_up
-        t_up = 0.0 if math.isinf(accel) else peak / accel
-        t_down = 0.0 if math.isinf(decel) else peak / decel
-        cruise = max(distance - ramp_up - ramp_down, 0.0)
-        t_cruise = cruise / peak
+        peak, t_up, t_cruise, t_down = phases.peak, phases.t_up, phases.t_cruise, phases.t_down
+        ramp_up, cruise = phases.d_up, phases.d_cruise
         segments = []
         t, u = 0.0, start
         if t_up > 0:
