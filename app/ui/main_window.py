@@ -80,8 +80,6 @@ class MainWindow(QMainWindow):
         self._servo.setObjectName("servo_state")
         self._safety = QLabel(self)
         self._safety.setObjectName("safety_summary")
-        self._message = QLabel(self)
-        self.statusBar().addWidget(self._message, 1)
         self.statusBar().addPermanentWidget(self.status)
         self.statusBar().addPermanentWidget(self._servo)
         self.statusBar().addPermanentWidget(self._safety)
@@ -209,7 +207,8 @@ class MainWindow(QMainWindow):
         if not event.ok:
             text = self.tr("{job} failed: {error}")
             error = event.error.pick(message_language())
-            self._message.setText(text.format(job=self._job_name(event.kind), error=error))
+            # Shown for a while, then gone: a stale failure must not look like the present state.
+            self.statusBar().showMessage(text.format(job=self._job_name(event.kind), error=error), 15_000)
 
     def _job_name(self, kind: JobKind) -> str:
         return {
