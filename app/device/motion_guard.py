@@ -6,10 +6,12 @@ ahead of the limit: `must_stop` looks one position-poll period ahead and adds th
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 from app.findings import Text
+from app.program.instructions import JointMove, constant
+from app.program.parser import parse_line
 from app.robot.params.model import RobotParameters
 
 MARGIN_DEG = 0.05  # a joint this close to its limit counts as at it
@@ -89,6 +91,27 @@ class MotionGuard:
             if target < limit.negative - 1e-9:
                 return self._refusal(joint, -1, target)
         return None
+
+    def check_line(self, text: str, joints_deg: Sequence[float | None]) -> Refusal | None:
+        """A program line typed for sending (the console): its joint targets, absolute or relative to
+        `joints_deg`, checked as a move. Targets held in registers are unknown here and pass."""
+        if not self.active:
+            return None
+        targets: dict[int, float] = {}
+        for instruction in parse_line(text, 1).instructions:
+            if not isinstance(instruction, JointMove):
+                continue
+            for target in instruction.targets:
+                joint, value = target.axis.joint, constant(target.value)
+                if joint is None or value is None:
+                    continue
+                if target.relative:
+                    base = joints_deg[joint - 1]
+                    if base is None:
+                        continue
+                    value += base
+                targets[joint] = float(value)
+        return self.check_move(targets) if targets else None
 
     def joint_speed_deg_s(self, joint: int, ve: float) -> float:
         return self._params.pulses_to_degrees(joint, ve)

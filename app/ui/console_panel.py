@@ -37,6 +37,7 @@ from app.device.link import Traffic
 from app.device.messages import ControlByte
 from app.device.traffic_format import RowFormatter, TrafficSplitter
 from app.ui.context import StudioContext
+from app.ui.language import message_language
 from app.ui.settings import CONSOLE_HIDE_POLLS, CONSOLE_HISTORY
 from app.ui.traffic_log import LogFolderOpener, TrafficLog, default_log_folder
 from app.widgets.traffic_view import TrafficModel, TrafficView
@@ -310,6 +311,11 @@ class ConsolePanel(QWidget):
                 "{line} runs until stopped, and soft limits are off in the controller: use the jog panel"
             )
             return self._refuse(message.format(line=command.text))
+        if isinstance(command, LineCommand):
+            joints = session.positions.degrees(self._context.robot.parameters)
+            refusal = self._context.robot.guard.check_line(command.text, joints)
+            if refusal is not None:
+                return self._refuse(refusal.message.pick(message_language()))
         try:
             if isinstance(command, ControlCommand):
                 ticket = session.send_control(command.byte)

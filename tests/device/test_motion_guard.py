@@ -44,3 +44,16 @@ def test_must_stop_looks_ahead_by_the_poll_period_and_braking_distance() -> None
     assert not guard.must_stop(2, +1, stop_at - 0.2, ve, de, lookahead_s=0.1)
     assert guard.must_stop(2, +1, stop_at + 0.01, ve, de, lookahead_s=0.1)
     assert not guard.must_stop(2, -1, stop_at + 0.01, ve, de, lookahead_s=0.1)
+
+
+def test_typed_joint_moves_are_checked_absolute_and_relative() -> None:
+    guard = MotionGuard(PARAMS)
+    here = (0.0, 85.0, -90.0, 0.0, -90.0, 0.0)
+    assert guard.check_line("G00 J1=10 J2=95", here).joint == 2
+    assert guard.check_line("G00 J2'10", here).side == 1  # 85 + 10 beyond 90
+    assert guard.check_line("G00 J2'-10", here) is None
+    assert guard.check_line("G00 J1=V10", here) is None  # a register: unknown here
+    assert guard.check_line("G01 J3=-200 // comment", here).joint == 3
+    assert guard.check_line("P=VE", here) is None
+    assert guard.check_line("G00 J2'10", (None,) * 6) is None
+    assert MotionGuard(PARAMS, v188=0).check_line("G00 J2=200", here) is None

@@ -150,6 +150,19 @@ def test_hold_jogs_are_refused_while_the_host_enforces_soft_limits(qtbot, panel,
     assert context.session.link.port.controller.joints_deg[1] == 0.0
 
 
+def test_typed_moves_beyond_a_soft_limit_are_refused_while_the_host_enforces_them(
+    qtbot, panel, context, tmp_path
+) -> None:
+    _debug_mode(qtbot, panel, context, tmp_path)
+    _type(qtbot, panel, "G00 J1=10 J2=95")
+    assert "J2" in panel.message.text() and "soft limit" in panel.message.text()
+    assert panel.command.text() == "G00 J1=10 J2=95"  # kept, to be corrected
+    panel.command.clear()
+    _type(qtbot, panel, "G00 J2=45")
+    _wait_row(qtbot, panel, r"OUT user   G00 J2=45$")
+    assert _row_matching(panel, r"J2=95") is None
+
+
 def test_hold_jogs_go_out_where_the_controller_enforces_the_soft_limits(qtbot, tmp_path) -> None:
     doc = vendor_document()
     doc.set("_sIRQ", "0")

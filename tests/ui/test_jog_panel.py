@@ -83,7 +83,8 @@ def _settle(qtbot, studio: MotionStudio) -> tuple[float, ...]:
     studio.controller.advance(1.5)
     stopped = studio.controller.joints_deg
     studio.controller.advance(1.0)
-    assert studio.controller.joints_deg == stopped
+    # Held to well below a pulse (a Cartesian stop may leave float noise of 1e-18° in a joint at rest).
+    assert studio.controller.joints_deg == pytest.approx(stopped, abs=1e-9)
     return stopped
 
 
