@@ -10,7 +10,7 @@ from app.program.codes import SEVERITY
 from app.program.header import body_length
 from app.program.line_checks import LineFinding, line_findings, replace_text
 from app.program.motion_check import MotionCheck
-from app.program.parsed import Program
+from app.program.parsed import ParsedLine, Program
 from app.robot.kinematics import make_kinematics
 from app.robot.kinematics.base import Kinematics
 from app.robot.params.model import RobotParameters
@@ -28,23 +28,37 @@ def check(
     if kinematics is None and params is not None:
         kinematics = make_kinematics(params)
     findings: list[Finding] = []
-    # A line's own findings follow from its text and its instructions (shared between lines of the same
-    # text by the parser; the first line's may differ: an incomplete header): each pair is checked once.
-    seen: dict[tuple[str, int], tuple[LineFinding, ...]] = {}
-    for line in program.lines:
-        key = (line.text, id(line.instructions))
-        local = seen.get(key)
-        if local is None:
-            local = seen[key] = line_findings(line, encoding)
-        for item in local:
-            findings.append(_materialise(item, line.number))
     flow, referenced = _flow_findings(program)
-    findings += flow
     motion = MotionCheck(params, kinematics, referenced)
     visit = motion.visit
+    joint_move = motion.joint_move
+    joint = ins.JointMove
+    moving = MotionCheck.KINDS
+    # A line's own findings follow from its text and its instructions (shared between lines of the same
+    # text by the parser; the first line's may differ: an incomplete header): each text is checked once
+    # for the instructions it comes with.
+    seen: dict[str, tuple[tuple[ins.Instruction, ...], tuple[LineFinding, ...]]] = {}
+
+    def own(line: ParsedLine) -> None:
+        known = seen.get(line.text)
+        if known is None or known[0] is not line.instructions:
+            known = seen[line.text] = (line.instructions, line_findings(line, encoding))
+        for item in known[1]:
+            findings.append(_materialise(item, line.number))
+
     for line in program.lines:
-        for instruction in line.instructions:
-            visit(line, instruction, findings)
+        instructions = line.instructions
+        if len(instructions) == 1 and type(instructions[0]) is joint and not line.fullwidth:
+            # The commonest line: the motion check tells whether it can have findings of its own.
+            if joint_move(line, instructions[0], findings):  # type: ignore[arg-type]
+                own(line)
+            continue
+        if instructions or line.fullwidth:  # a blank or comment line has nothing to say
+            own(line)
+        for instruction in instructions:
+            if type(instruction) in moving:
+                visit(line, instruction, findings)
+    findings += flow
     findings += _header_findings(program, encoding)
     return sort_findings(findings)
 
@@ -84,51 +98,31 @@ def _flow_findings(program: Program) -> tuple[list[Finding], frozenset[str]]:
     last_end = 0
     arc_points: set[ins.Motion] = set()
     refs: list[tuple[int, ins.LabelRef, bool]] = []
-    for line, instruction in program.instructions():
-        kind = type(instruction)
-        if kind in _BRANCHING:
-            refs += ((line.number, ref, calls) for ref, calls in _branches(instruction))
-        elif kind is ins.End:
-            last_end = line.number
-        elif kind is ins.Label:
-            first = program.labels.get(instruction.name)  # type: ignore[union-attr]
-            if first is not None and first != line.number:
-                out.append(
-                    Finding(
-                        "P007",
-                        SEVERITY["P007"],
-                        line.number,
-                        instruction.start + 1,
-                        Text(
-                            f"label `{instruction.name}` is already defined on line {first}",  # type: ignore[union-attr]
-                            f"标签 `{instruction.name}` 已在第 {first} 行定义",  # type: ignore[union-attr]
-                        ),
-                    )
-                )
-        elif kind is ins.ArcPoint:
-            arc_points.add(instruction.motion)  # type: ignore[union-attr]
-        elif kind is ins.RunArc:
-            missing = [
-                m.value
-                for m in (ins.Motion.ARC_SECOND_POINT, ins.Motion.ARC_THIRD_POINT)
-                if m not in arc_points
-            ]
-            if missing:
-                out.append(
-                    Finding(
-                        "P018",
-                        SEVERITY["P018"],
-                        line.number,
-                        instruction.start + 1,
-                        Text(
-                            "G06 DEGREE= runs an arc through the points of G22 and G23, but since the "
-                            f"last arc there was no {' and no '.join(missing)}",
-                            "G06 DEGREE= 经过 G22 与 G23 给出的点走圆弧，但自上一段圆弧以来没有 "
-                            + " 和 ".join(missing),
-                        ),
-                    )
-                )
-            arc_points = set()
+    joint = ins.JointMove
+    for line in program.lines:
+        for instruction in line.instructions:
+            kind = type(instruction)
+            if kind is joint:
+                continue  # the commonest, and nothing to do here
+            if kind in _BRANCHING:
+                refs += ((line.number, ref, calls) for ref, calls in _branches(instruction))
+            elif kind is ins.End:
+                last_end = line.number
+            elif kind is ins.Label:
+                first = program.labels.get(instruction.name)  # type: ignore[union-attr]
+                if first is not None and first != line.number:
+                    out.append(_duplicate_label(instruction, line.number, first))  # type: ignore[arg-type]
+            elif kind is ins.ArcPoint:
+                arc_points.add(instruction.motion)  # type: ignore[union-attr]
+            elif kind is ins.RunArc:
+                missing = [
+                    m.value
+                    for m in (ins.Motion.ARC_SECOND_POINT, ins.Motion.ARC_THIRD_POINT)
+                    if m not in arc_points
+                ]
+                if missing:
+                    out.append(_arc_without_points(instruction, line.number, missing))  # type: ignore[arg-type]
+                arc_points = set()
     for number, ref, calls in refs:
         defined = program.labels.get(ref.name)
         if defined is None:
@@ -158,6 +152,33 @@ def _flow_findings(program: Program) -> tuple[list[Finding], frozenset[str]]:
                 )
             )
     return out, frozenset(ref.name for _, ref, _ in refs)
+
+
+def _duplicate_label(label: ins.Label, number: int, first: int) -> Finding:
+    return Finding(
+        "P007",
+        SEVERITY["P007"],
+        number,
+        label.start + 1,
+        Text(
+            f"label `{label.name}` is already defined on line {first}",
+            f"标签 `{label.name}` 已在第 {first} 行定义",
+        ),
+    )
+
+
+def _arc_without_points(arc: ins.RunArc, number: int, missing: list[str]) -> Finding:
+    return Finding(
+        "P018",
+        SEVERITY["P018"],
+        number,
+        arc.start + 1,
+        Text(
+            "G06 DEGREE= runs an arc through the points of G22 and G23, but since the "
+            f"last arc there was no {' and no '.join(missing)}",
+            "G06 DEGREE= 经过 G22 与 G23 给出的点走圆弧，但自上一段圆弧以来没有 " + " 和 ".join(missing),
+        ),
+    )
 
 
 def _header_findings(program: Program, encoding: str) -> list[Finding]:

@@ -25,6 +25,8 @@ CONTROLLER_REGISTERS = (
 INPUT_PORTS = 32  # I=P0 … P31
 OUTPUT_PORTS = 16  # O=P0 … P15
 RUN_FILE_MAX = 120
+# Below this a register is the program's own, and nothing is said of it.
+_FIRST_SPECIAL_REGISTER = min(low for low, *_ in (*UNASSIGNED_REGISTERS, *CONTROLLER_REGISTERS))
 
 
 @dataclass(frozen=True, slots=True)
@@ -58,6 +60,8 @@ def line_findings(line: ParsedLine, encoding: str) -> tuple[LineFinding, ...]:
         kind = type(instruction)
         if kind is ins.JointMove or kind is ins.CartesianMove or kind is ins.ArcPoint:
             _target_findings(instruction, out)  # type: ignore[arg-type]
+        elif kind is ins.Label:
+            out += _label_findings(instruction, line, encoding)  # type: ignore[arg-type]
         else:
             out += _instruction_findings(instruction, line, encoding)
     return tuple(out)
@@ -113,7 +117,8 @@ def _instruction_findings(
         yield from _duplicates((e.key, e.start) for e in instruction.entries)  # type: ignore[union-attr]
     yield from _value_findings(instruction)
     for register, written in _register_uses(instruction):
-        yield from _register_findings(register, written)
+        if register.index >= _FIRST_SPECIAL_REGISTER:
+            yield from _register_findings(register, written)
 
 
 def _label_findings(label: ins.Label, line: ParsedLine, encoding: str) -> Iterator[LineFinding]:
@@ -148,8 +153,9 @@ def _target_findings(
     if len(targets) > 1 and len({t.axis for t in targets}) < len(targets):
         out += _duplicates((t.axis, t.start) for t in targets)
     for target in targets:
-        if type(target.value) is ins.Register:
-            out += _register_findings(target.value, False)  # type: ignore[arg-type]
+        value = target.value
+        if type(value) is ins.Register and value.index >= _FIRST_SPECIAL_REGISTER:
+            out += _register_findings(value, False)
     kind = type(move)
     if kind is ins.CartesianMove or kind is ins.ArcPoint:
         named = {t.axis for t in targets}

@@ -25,6 +25,7 @@ _JOINT_INDEX = MappingProxyType({axis: i for i, axis in enumerate(ins.JOINT_AXES
 _FORGETTING = frozenset(
     {ins.MemoryRead, ins.RunArc, ins.Call, ins.Jump, ins.IfThen, ins.IfElse, ins.FileJump, ins.Exit}
 )
+_CONSTANTS = frozenset({ins.Number, ins.Immediate})  # what ins.constant reads
 _FAR_MM = 1e5  # no arm of this kind reaches 100 m: such a target needs no inverse kinematics
 
 
@@ -34,7 +35,14 @@ def _deg(value: float) -> str:
 
 
 class MotionCheck:
-    """Feed it every instruction in file order with `visit`; it appends P010 and P017 findings."""
+    """Feed it every instruction in file order with `visit`; it appends P010 and P017 findings. It acts
+    only on KINDS: a caller may leave the rest out."""
+
+    # What `visit` acts on (keep the two in step).
+    KINDS = frozenset(
+        {ins.JointMove, ins.CartesianMove, ins.ArcPoint, *_FORGETTING, ins.SeekHome, ins.CalibrateJoint}
+        | {ins.Setting, ins.Label}
+    )
 
     def __init__(
         self,
@@ -44,21 +52,20 @@ class MotionCheck:
     ) -> None:
         self._limits = params.limits if params is not None else None
         # the tolerance of JointLimit.contains, unrolled: this runs for every joint target
-        self._bounds = (
-            tuple((lim.negative - _TOLERANCE, lim.positive + _TOLERANCE) for lim in params.limits)
-            if params is not None
-            else None
-        )
+        self._lows = [lim.negative - _TOLERANCE for lim in params.limits] if params is not None else None
+        self._highs = [lim.positive + _TOLERANCE for lim in params.limits] if params is not None else None
         self._power_on = tuple(params.power_on_angles) if params is not None else (0.0,) * JOINTS
         self._joints: list[float | None] = list(self._power_on) if params is not None else [None] * JOINTS
         self._kinematics = kinematics
         self._referenced = referenced_labels
         self._reachable: dict[tuple[float, ...], bool] = {}
+        # Lines of the same text share their nodes: a Cartesian move's pose is worked out once per node.
+        self._poses: dict[int, tuple[float, ...] | None] = {}
 
     def visit(self, line: ParsedLine, instruction: ins.Instruction, out: list[Finding]) -> None:
         kind = type(instruction)
         if kind is ins.JointMove:
-            self._joint_move(line, instruction, out)  # type: ignore[arg-type]
+            self.joint_move(line, instruction, out)  # type: ignore[arg-type]
         elif kind is ins.CartesianMove or kind is ins.ArcPoint:
             self._cartesian(line, instruction, out)  # type: ignore[arg-type]
             if kind is ins.CartesianMove:
@@ -75,26 +82,39 @@ class MotionCheck:
     def _forget(self) -> None:
         self._joints = [None] * JOINTS
 
-    def _joint_move(self, line: ParsedLine, move: ins.JointMove, out: list[Finding]) -> None:
+    def joint_move(self, line: ParsedLine, move: ins.JointMove, out: list[Finding]) -> bool:
+        """Follow a joint move; True where its targets are not plain numbers on distinct joints in
+        order (a register, an axis out of order or twice): only then may the line have findings of
+        its own (P011, P019), which the caller looks for."""
         joints = self._joints
-        bounds = self._bounds
+        lows = self._lows
+        highs = self._highs
+        index_of = _JOINT_INDEX
+        register = ins.Register
+        last = -1
+        irregular = False
         for target in move.targets:
-            index = _JOINT_INDEX[target.axis]
+            index = index_of[target.axis]
+            if index <= last:
+                irregular = True
+            last = index
             value = target.value
-            if type(value) is ins.Register:
-                joints[index] = None
+            if type(value) is register:
+                joints[index] = None  # a register: known only when the program runs
+                irregular = True
                 continue
-            step = value.value  # type: ignore[union-attr]
             if target.relative:
                 base = joints[index]
                 if base is None:
                     continue
-                angle = base + step
+                angle = base + value.value  # type: ignore[union-attr]
             else:
-                angle = step
+                base = None
+                angle = value.value  # type: ignore[union-attr]
             joints[index] = angle
-            if bounds is not None and not bounds[index][0] <= angle <= bounds[index][1]:
-                out.append(self._outside(line, target, angle, base if target.relative else None))
+            if lows is not None and not lows[index] <= angle <= highs[index]:  # type: ignore[index]
+                out.append(self._outside(line, target, angle, base))
+        return irregular
 
     def _outside(self, line: ParsedLine, target: ins.AxisTarget, angle: float, base: float | None) -> Finding:
         limit = self._limits[_JOINT_INDEX[target.axis]]  # type: ignore[index]
@@ -121,19 +141,13 @@ class MotionCheck:
         kinematics = self._kinematics
         if kinematics is None:
             return
-        values: dict[ins.Axis, float] = {}
-        for target in move.targets:
-            value = ins.constant(target.value)
-            if value is None or target.relative:
-                return
-            values[target.axis] = float(value)
-        if any(axis not in values for axis in ins.POSE_AXES):
-            return  # P016 says what is missing
-        pose = [values[axis] for axis in ins.POSE_AXES]
-        if not all(math.isfinite(v) for v in pose):
+        ident = id(move)
+        if ident in self._poses:
+            key = self._poses[ident]
+        else:
+            key = self._poses[ident] = _pose_key(move)
+        if key is None:
             return
-        # A turn by 360° is the same orientation; folding them in keeps absurd angles out of the solver.
-        key = tuple(round(v if i < 3 else math.fmod(v, 360.0), _POSE_DECIMALS) for i, v in enumerate(pose))
         reachable = self._reachable.get(key)
         if reachable is None and any(abs(v) > _FAR_MM for v in key[:3]):
             reachable = self._reachable[key] = False
@@ -142,7 +156,8 @@ class MotionCheck:
             reachable = self._reachable[key] = kinematics.reachable(Pose(*key), seed)
         if reachable:
             return
-        where = " ".join(f"{axis.value}={_deg(values[axis])}" for axis in ins.POSE_AXES)
+        values = {target.axis: target.value.value for target in move.targets}  # type: ignore[union-attr]
+        where = " ".join(f"{axis.value}={_deg(float(values[axis]))}" for axis in ins.POSE_AXES)
         out.append(
             Finding(
                 "P017",
@@ -155,3 +170,32 @@ class MotionCheck:
                 ),
             )
         )
+
+
+def _pose_key(move: ins.CartesianMove | ins.ArcPoint) -> tuple[float, ...] | None:
+    """The pose a move names, as the reach cache keys it; None where the text does not tell all of it
+    (a register or a relative target, an axis missing: P016 says that) or a value is not finite."""
+    values: dict[ins.Axis, float] = {}
+    for target in move.targets:
+        value = target.value
+        if target.relative or type(value) not in _CONSTANTS:
+            return None
+        values[target.axis] = float(value.value)  # type: ignore[union-attr]
+    try:
+        x, y, z, a, b, c = (values[axis] for axis in ins.POSE_AXES)
+    except KeyError:
+        return None
+    finite = math.isfinite
+    if not (finite(x) and finite(y) and finite(z) and finite(a) and finite(b) and finite(c)):
+        return None
+    # A turn by 360° is the same orientation; folding them in keeps absurd angles out of the solver.
+    fold = math.fmod
+    places = _POSE_DECIMALS
+    return (
+        round(x, places),
+        round(y, places),
+        round(z, places),
+        round(fold(a, 360.0), places),
+        round(fold(b, 360.0), places),
+        round(fold(c, 360.0), places),
+    )

@@ -80,6 +80,22 @@ def lint_10k_lines_ms() -> float:
     return 1000 * median_seconds(lambda: check(parse_program(_TEXT), _PARAMS, kinematics), repeat=7, warmup=1)
 
 
+@benchmark("lint_10k_lines_parse_ms", "ms")
+def lint_10k_lines_parse_ms() -> float:
+    """The parse alone of `lint_10k_lines_ms` (a breakdown of it): `parse_program` of the same text, median
+    of 7."""
+    return 1000 * median_seconds(lambda: parse_program(_TEXT), repeat=7, warmup=1)
+
+
+@benchmark("lint_10k_lines_check_ms", "ms")
+def lint_10k_lines_check_ms() -> float:
+    """The check alone of `lint_10k_lines_ms` (a breakdown of it): `check` of one parse of the same text,
+    each call with its own reach cache, as there; median of 7."""
+    kinematics = make_kinematics(_PARAMS)
+    program = parse_program(_TEXT)
+    return 1000 * median_seconds(lambda: check(program, _PARAMS, kinematics), repeat=7, warmup=1)
+
+
 @benchmark("lex_10k_lines_ms", "ms")
 def lex_10k_lines_ms() -> float:
     """Every line of the same program through `lex_line`, as the editor's highlighter sees them; median
