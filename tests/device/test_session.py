@@ -83,9 +83,11 @@ def test_jog_then_stop_then_teach(sim) -> None:
     session.set_mode(Mode.DEBUG).result(5)
     session.jog(2, JogDirection.MINUS)
     assert wait_until(lambda: b"J2-\r\n" in events.sent())
+    assert controller.wait_received(len(events.sent()), 5)  # recorded bytes have reached it
     controller.advance(1.0)
     session.jog_stop(2)
     assert wait_until(lambda: b"J20\r\n" in events.sent())
+    assert controller.wait_received(len(events.sent()), 5)
     controller.advance(1.0)
     taught = session.teach().result(5)
     assert taught.form is TeachForm.JOINT

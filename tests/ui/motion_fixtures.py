@@ -64,12 +64,26 @@ class MotionStudio:
     def session(self) -> Session:
         return self.context.session
 
+    def wait_delivered(self, timeout: float = 5.0) -> None:
+        """Until every byte recorded as sent has reached the controller. The link records bytes just
+        before it writes them, and the write needs the controller's lock, which `advance` holds while it
+        simulates: a stop seen in `traffic` may still be on its way, and time passed before it arrives is
+        time the jog runs on (on a real wire that gap is microseconds, not the seconds a test advances)."""
+        sent = len(self.traffic.sent())
+        arrived = self.controller.wait_received(sent, timeout)
+        assert arrived, f"{sent - self.controller.bytes_received} bytes recorded as sent never reached it"
+
+    def advance(self, seconds: float) -> None:
+        """Let simulated time pass once what the host has sent so far has arrived."""
+        self.wait_delivered()
+        self.controller.advance(seconds)
+
     def advance_until_at_rest(self, step: float = 0.05, limit: float = 60.0) -> None:
         """Let simulated time pass until every axis has stopped (a move queued behind a line is started)."""
         waited = 0.0
-        self.controller.advance(step)
+        self.advance(step)
         while not self.controller.at_rest and waited < limit:
-            self.controller.advance(step)
+            self.advance(step)
             waited += step
         assert self.controller.at_rest, "the arm did not come to rest"
 

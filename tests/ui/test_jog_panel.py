@@ -80,11 +80,10 @@ def _move_to(qtbot, studio: MotionStudio, joint: int, angle: float) -> None:
 
 def _settle(qtbot, studio: MotionStudio) -> tuple[float, ...]:
     """Joints once the arm has braked to a stop and a further second changed nothing."""
-    studio.controller.advance(1.5)
+    studio.advance(1.5)
     stopped = studio.controller.joints_deg
-    studio.controller.advance(1.0)
-    # Held to well below a pulse (a Cartesian stop may leave float noise of 1e-18° in a joint at rest).
-    assert studio.controller.joints_deg == pytest.approx(stopped, abs=1e-9)
+    studio.advance(1.0)
+    assert studio.controller.joints_deg == stopped
     return stopped
 
 
@@ -92,7 +91,7 @@ def test_hold_moves_exactly_that_joint_and_release_stops_it(qtbot, studio) -> No
     panel = _panel(qtbot, studio)
     before = studio.controller.joints_deg
     _press_hold(qtbot, studio, panel)
-    studio.controller.advance(0.5)
+    studio.advance(0.5)
     moving = studio.controller.joints_deg
     assert moving[0] > before[0] + 1.0
     assert moving[1:] == before[1:]
@@ -105,12 +104,30 @@ def test_hold_moves_exactly_that_joint_and_release_stops_it(qtbot, studio) -> No
     assert panel.hold.state is HoldState.IDLE
 
 
+def test_time_let_pass_after_a_release_waits_for_its_stop_to_arrive(qtbot, studio) -> None:
+    # The link records a line just before it writes it, and the write needs the controller's lock. Held
+    # here as a running `advance` holds it, the `J10` is seen as sent but cannot arrive: if time passed
+    # now, J1 would jog on for all of it (the flaky settle of the hold tests). It brakes where released.
+    panel = _panel(qtbot, studio)
+    _press_hold(qtbot, studio, panel)
+    studio.advance(0.5)
+    released = studio.controller.joints_deg
+    with studio.controller.lock:
+        qtbot.mouseRelease(panel.pad.button(J1_PLUS), Qt.MouseButton.LeftButton)
+        qtbot.waitUntil(lambda: studio.traffic.count("J10") == 1, timeout=3000)
+        studio.advance(1.5)
+    stopped = _settle(qtbot, studio)
+    params = studio.controller.parameters
+    braking_deg = params.pulses_to_degrees(1, params.ve**2 / (2.0 * params.de))  # from VE at most
+    assert released[0] < stopped[0] <= released[0] + braking_deg
+
+
 def test_cartesian_hold_sends_the_jog_and_stop_all_on_release(qtbot, studio) -> None:
     panel = _panel(qtbot, studio)
     panel.pad.tabs.setCurrentIndex(1)
     key = JogKey(CartesianAxis.X, +1)
     _press_hold(qtbot, studio, panel, key)
-    studio.controller.advance(0.3)
+    studio.advance(0.3)
     qtbot.mouseRelease(panel.pad.button(key), Qt.MouseButton.LeftButton)
     qtbot.waitUntil(lambda: studio.traffic.count("0") == 1, timeout=3000)
     _settle(qtbot, studio)
@@ -120,7 +137,7 @@ def test_focus_loss_during_a_hold_stops_it(qtbot, studio) -> None:
     panel = _panel(qtbot, studio)
     _activate(qtbot, panel)
     _press_hold(qtbot, studio, panel)
-    studio.controller.advance(0.2)
+    studio.advance(0.2)
     panel.window().other.setFocus()
     qtbot.waitUntil(lambda: studio.traffic.count("J10") == 1, timeout=3000)
     assert panel.hold.state is HoldState.IDLE
@@ -138,7 +155,7 @@ def test_window_deactivation_during_a_hold_stops_it(qtbot, studio) -> None:
 def test_exit_during_a_hold_sends_the_stop(qtbot, studio) -> None:
     panel = _panel(qtbot, studio)
     _press_hold(qtbot, studio, panel)
-    studio.controller.advance(0.2)
+    studio.advance(0.2)
     panel.stop_all_motion()
     qtbot.waitUntil(lambda: studio.traffic.count("J10") == 1, timeout=3000)
     _settle(qtbot, studio)
@@ -147,7 +164,7 @@ def test_exit_during_a_hold_sends_the_stop(qtbot, studio) -> None:
 def test_disconnect_during_a_hold_sends_the_stop_first(qtbot, studio) -> None:
     panel = _panel(qtbot, studio)
     _press_hold(qtbot, studio, panel)
-    studio.controller.advance(0.2)
+    studio.advance(0.2)
     panel.stop_all_motion()  # what the main window does before it disconnects
     studio.session.disconnect()  # the urgent stop still leaves before the port closes
     qtbot.waitUntil(lambda: studio.traffic.count("J10") == 1, timeout=3000)
@@ -247,7 +264,7 @@ def test_a_hold_is_stopped_before_the_host_enforced_limit(qtbot, studio) -> None
     for _ in range(100):
         if studio.traffic.count("J10"):
             break
-        studio.controller.advance(0.05)
+        studio.advance(0.05)
         seen = session.positions.time
         qtbot.waitUntil(lambda seen=seen: session.positions.time > seen, timeout=3000)
     assert studio.traffic.count("J10") == 1

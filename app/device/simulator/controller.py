@@ -62,6 +62,8 @@ class SimulatedController:
         step_s: float = STEP_S,
     ) -> None:
         self.lock = threading.RLock()
+        self._received = 0
+        self._received_changed = threading.Condition(self.lock)
         self._store: StateStore = store if store is not None else MemoryStore()
         self._clock: Clock = clock if clock is not None else ManualClock()
         self._step_s = step_s
@@ -151,6 +153,20 @@ class SimulatedController:
     def mode(self) -> Mode:
         with self.lock:
             return self._mode
+
+    @property
+    def bytes_received(self) -> int:
+        """Every byte that has reached the controller since it was made (a UART's receive counter)."""
+        with self.lock:
+            return self._received
+
+    def wait_received(self, count: int, timeout: float) -> bool:
+        """Wait (on another thread than the host's writer) until `count` bytes have arrived in all; False
+        after `timeout` s. On a manual clock a test lets time pass only once what the host wrote is here:
+        a host records its bytes just before it writes them, so a stop it shows as sent may still be on
+        its way."""
+        with self._received_changed:
+            return self._received_changed.wait_for(lambda: self._received >= count, timeout)
 
     @property
     def joints_deg(self) -> tuple[float, ...]:
@@ -245,6 +261,8 @@ class SimulatedController:
             for byte in data:
                 self._on_byte(byte)
             self._after_change()
+            self._received += len(data)
+            self._received_changed.notify_all()
 
     def _on_byte(self, byte: int) -> None:
         if byte == ControlByte.SOFT_RESET and self.machine.params.soft_reset_enabled:

@@ -204,3 +204,19 @@ def test_the_port_exposes_the_controller_state(sim: serial.SerialBase) -> None:
     sim.write(bytes([DEBUG]))
     assert sim.controller.mode is Mode.DEBUG
     assert sim.controller.joints_deg == (0.0, 0.0, -90.0, 0.0, -90.0, 0.0)
+
+
+def test_the_controller_counts_what_arrived_and_waits_for_a_write_held_off_by_its_lock(
+    sim: serial.SerialBase,
+) -> None:
+    controller = sim.controller
+    sim.write(b"\x05\x05")
+    assert controller.bytes_received == 2
+    with controller.lock:  # as a running `advance` holds it: the write below cannot arrive meanwhile
+        writer = threading.Thread(target=lambda: sim.write(b"J1+\r\n"))
+        writer.start()
+        assert controller.bytes_received == 2
+        assert controller.wait_received(7, timeout=5.0)  # waiting lets the write in
+        assert not controller.wait_received(8, timeout=0.01)
+    writer.join(timeout=2.0)
+    assert controller.bytes_received == 7
