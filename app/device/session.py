@@ -13,6 +13,7 @@ import time
 from collections import deque
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from typing import TypeVar
 
 import serial
 
@@ -37,6 +38,8 @@ from app.device.positions import POSITION_QUERY_NAMES, JointPositions, PositionT
 from app.findings import Text
 from app.robot.kinematics.base import CartesianAxis
 from app.robot.params.model import RobotParameters
+
+M = TypeVar("M", bound=Message)  # the kind of reply a job waits for
 
 
 @dataclass(frozen=True, slots=True)
@@ -478,24 +481,17 @@ class Session:
         """`P=NAME`; the job's result is the ValueReply."""
 
         def work(job: Job) -> ValueReply:
-            link = self.require_link()
-            mark = self.log.mark()
-            link.send(protocol.query(name), Origin.USER)
-            reply = self.log.wait_for(
-                lambda m: isinstance(m, ValueReply) and m.name.upper() == name.upper(),
-                mark,
+            return self.send_and_await(
+                job,
+                protocol.query(name),
+                ValueReply,
                 timeout,
-                lambda: job.cancelled,
+                Text(
+                    f"no reply to P={name} within {timeout:g} s",
+                    f"{timeout:g} 秒内没有收到 P={name} 的应答",
+                ),
+                lambda reply: reply.name.upper() == name.upper(),
             )
-            job.check_cancelled()
-            if not isinstance(reply, ValueReply):
-                raise JobFailed(
-                    Text(
-                        f"no reply to P={name} within {timeout:g} s",
-                        f"{timeout:g} 秒内没有收到 P={name} 的应答",
-                    )
-                )
-            return reply
 
         return self.submit(JobKind.QUERY, work)
 
@@ -503,21 +499,16 @@ class Session:
         """Send `0` and take the teach line; the job's result is the TeachPosition."""
 
         def work(job: Job) -> TeachPosition:
-            link = self.require_link()
-            mark = self.log.mark()
-            link.send(protocol.stop_line(), Origin.USER)  # in order: after lines sent before it
-            reply = self.log.wait_for(
-                lambda m: isinstance(m, TeachPosition), mark, timeout, lambda: job.cancelled
+            return self.send_and_await(
+                job,
+                protocol.stop_line(),  # `0` as a line, in order: after the lines sent before it
+                TeachPosition,
+                timeout,
+                Text(
+                    f"no teach position within {timeout:g} s: is the controller in debug mode?",
+                    f"{timeout:g} 秒内没有收到示教位置：控制器是否处于调试模式？",
+                ),
             )
-            job.check_cancelled()
-            if not isinstance(reply, TeachPosition):
-                raise JobFailed(
-                    Text(
-                        f"no teach position within {timeout:g} s: is the controller in debug mode?",
-                        f"{timeout:g} 秒内没有收到示教位置：控制器是否处于调试模式？",
-                    )
-                )
-            return reply
 
         return self.submit(JobKind.TEACH, work)
 
@@ -554,6 +545,27 @@ class Session:
     ) -> Message | None:
         reply = self.log.wait_for(accept, since, timeout, lambda: job.cancelled)
         job.check_cancelled()
+        return reply
+
+    def send_and_await(
+        self,
+        job: Job,
+        line: bytes,
+        reply_type: type[M],
+        timeout: float,
+        no_reply: Text,
+        matches: Callable[[M], bool] | None = None,
+    ) -> M:
+        """Send `line` (queued after what went before) and return the first `reply_type` message after it
+        that `matches`; JobFailed saying `no_reply` where none came within `timeout`."""
+        link = self.require_link()
+        mark = self.log.mark()
+        link.send(line, Origin.USER)
+        reply = self.wait_for(
+            job, lambda m: isinstance(m, reply_type) and (matches is None or matches(m)), mark, timeout
+        )
+        if not isinstance(reply, reply_type):
+            raise JobFailed(no_reply)
         return reply
 
 

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from app.robot.kinematics.base import Pose
-from app.robot.kinematics.orientation import abc_from_matrix, matrix_from_abc
+from app.robot.kinematics.orientation import abc_from_matrix, axis_angle, matrix_from_abc, rotation_about
 
 POINTS_MAX = 2000
 _COLLINEAR = 1e-9  # |AB × AC|² below this (mm⁴, relative to the sides) counts as no circle
@@ -33,32 +33,15 @@ def _vec(p: Pose) -> np.ndarray:
     return np.array([p.x, p.y, p.z], dtype=float)
 
 
-def _axis_angle(r: np.ndarray) -> tuple[np.ndarray, float]:
-    angle = math.acos(max(-1.0, min(1.0, (float(np.trace(r)) - 1.0) / 2.0)))
-    if angle < 1e-12:
-        return np.array([0.0, 0.0, 1.0]), 0.0
-    if math.pi - angle < 1e-6:
-        m = r + np.eye(3)
-        k = m[:, int(np.argmax(np.linalg.norm(m, axis=0)))]
-        return k / np.linalg.norm(k), angle
-    k = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]]) / (2.0 * math.sin(angle))
-    return k, angle
-
-
-def _rotation(k: np.ndarray, angle: float) -> np.ndarray:
-    kx = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + math.sin(angle) * kx + (1.0 - math.cos(angle)) * (kx @ kx)
-
-
 class _Turn:
     """From one orientation to another, evenly about one axis, the short way."""
 
     def __init__(self, a: np.ndarray, b: np.ndarray) -> None:
         self._a = a
-        self._k, self._angle = _axis_angle(a.T @ b)
+        self._k, self._angle = axis_angle(a.T @ b)
 
     def at(self, f: float) -> np.ndarray:
-        return self._a @ _rotation(self._k, self._angle * f)
+        return self._a @ rotation_about(self._k, self._angle * f)
 
 
 def arc_path(start: Pose, second: Pose, third: Pose, degrees: float | None, step_mm: float) -> ArcPath | None:

@@ -23,8 +23,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from app.device.events import StateChanged
-from app.device.messages import Message, Mode, TeachForm, TeachPosition
+from app.device.messages import Message, TeachForm, TeachPosition
 from app.device.positions import POSITION_QUERY_NAMES, JointPositions
 from app.ui.context import StudioContext
 from app.ui.teach_action import TeachAction
@@ -43,8 +42,6 @@ class PositionPanel(QWidget):
     def __init__(self, context: StudioContext, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self._context = context
-        self._connected = context.session.state.is_open
-        self._mode: Mode | None = context.session.mode
         self._positions = context.session.positions
         self._difference_mm: float | None = None  # controller's Cartesian teach position vs our model
         self._redraw = QTimer(self)
@@ -105,6 +102,7 @@ class PositionPanel(QWidget):
         self.teach.line_taught.connect(self.line_taught)
         self.teach.line_taught.connect(self._on_taught)
         self.teach.failed.connect(self._on_teach_failed)
+        self.teach.action.enabledChanged.connect(self.read_button.setEnabled)  # same rule as teach
         teach_row = QHBoxLayout()
         teach_row.addWidget(self.teach_button)
         teach_row.addWidget(self.teach_form, 1)
@@ -120,10 +118,8 @@ class PositionPanel(QWidget):
 
         context.bridge.positions_changed.connect(self.show_positions)
         context.bridge.message_received.connect(self._on_message)
-        context.bridge.state_changed.connect(self._on_state)
-        context.bridge.mode_changed.connect(self._on_mode)
         context.robot.changed.connect(self._refresh)
-        self._update_available()
+        self.read_button.setEnabled(self.teach.available)
         self._refresh()
 
     @property
@@ -156,7 +152,7 @@ class PositionPanel(QWidget):
 
     @Slot()
     def read_positions(self) -> None:
-        if self._connected and self._mode is Mode.DEBUG:
+        if self.teach.available:
             for name in POSITION_QUERY_NAMES:
                 self._context.session.query(name)
 
@@ -219,19 +215,3 @@ class PositionPanel(QWidget):
     def _on_teach_failed(self, text: str) -> None:
         self.teach_message.setText(text)
         self.teach_message.setStyleSheet("color: #b00020;")
-
-    # --- availability ---------------------------------------------------------------------------
-    def _update_available(self) -> None:
-        self.read_button.setEnabled(self._connected and self._mode is Mode.DEBUG)
-
-    @Slot(object)
-    def _on_state(self, event: StateChanged) -> None:
-        self._connected = event.state.is_open
-        if not self._connected:
-            self._mode = None
-        self._update_available()
-
-    @Slot(object)
-    def _on_mode(self, mode: Mode | None) -> None:
-        self._mode = mode
-        self._update_available()

@@ -46,13 +46,18 @@ class TeachAction(QObject):
     def form(self) -> TeachForm:
         return self._form
 
+    @property
+    def available(self) -> bool:
+        """Connected and in debug mode: where teaching (and the position panel's read) is offered."""
+        return self._connected and self._mode is Mode.DEBUG
+
     def set_form(self, form: TeachForm) -> None:
         self._form = form
         self._context.settings.set(keys.TEACH_CARTESIAN, form is TeachForm.CARTESIAN)
 
     @Slot()
     def teach(self) -> None:
-        if self._connected and self._mode is Mode.DEBUG:
+        if self.available:
             job = self._context.session.teach()
             self._jobs[job.id] = job
 
@@ -99,7 +104,7 @@ class TeachAction(QObject):
         self.line_taught.emit(line)
 
     def _update_available(self) -> None:
-        self.action.setEnabled(self._connected and self._mode is Mode.DEBUG)
+        self.action.setEnabled(self.available)
 
     @Slot(object)
     def _on_state(self, event: StateChanged) -> None:

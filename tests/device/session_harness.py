@@ -45,6 +45,8 @@ class Recorded:
 
 
 def wait_until(predicate: Callable[[], bool], timeout: float = 5.0, step: float = 0.01) -> bool:
+    """Wall time only for the link's threads to deliver; a simulated controller's clock is advanced by the
+    tests themselves."""
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         if predicate():

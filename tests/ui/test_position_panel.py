@@ -10,7 +10,7 @@ import pytest
 from motion_fixtures import MotionStudio, enter_debug_mode, open_studio
 from PySide6.QtCore import Qt
 
-from app.device.messages import TeachForm
+from app.device.messages import Mode, TeachForm
 from app.ui.position_panel import PositionPanel
 
 
@@ -33,6 +33,18 @@ def _panel(qtbot, studio: MotionStudio) -> PositionPanel:
 def _read(qtbot, panel: PositionPanel, joint: int, text: str) -> None:
     qtbot.mouseClick(panel.read_button, Qt.MouseButton.LeftButton)
     qtbot.waitUntil(lambda: panel.degrees[joint - 1].text() == text, timeout=5000)
+
+
+def test_positions_are_read_only_in_debug_mode_as_the_teach_button(qtbot, studio) -> None:
+    panel = PositionPanel(studio.context)
+    qtbot.addWidget(panel)
+    qtbot.waitUntil(lambda: studio.session.mode is Mode.IDLE, timeout=5000)
+    assert not panel.read_button.isEnabled() and not panel.teach_button.isEnabled()
+    enter_debug_mode(studio)
+    qtbot.waitUntil(lambda: panel.read_button.isEnabled() and panel.teach_button.isEnabled(), timeout=5000)
+    assert studio.session.set_mode(Mode.IDLE).result(5) is Mode.IDLE
+    qtbot.waitUntil(lambda: not panel.read_button.isEnabled(), timeout=5000)
+    assert not panel.teach_button.isEnabled()
 
 
 def test_joints_and_the_tool_pose_are_shown(qtbot, studio) -> None:

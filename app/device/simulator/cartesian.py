@@ -12,6 +12,7 @@ import numpy as np
 
 from app.device.simulator.motion import JOINTS, CartesianLimitReached, MotionEvent, PathMove
 from app.robot.kinematics.base import CartesianAxis, Kinematics, Pose
+from app.robot.kinematics.orientation import axis_angle, rotation_about
 from app.robot.params.model import RobotParameters
 
 JOG_STEP_S = 0.004  # a Cartesian jog solves the kinematics every few ms, not every tick
@@ -53,24 +54,6 @@ def _abc(r: np.ndarray) -> tuple[float, float, float]:
     return math.degrees(a), math.degrees(b), math.degrees(c)
 
 
-def _axis_angle(r: np.ndarray) -> tuple[np.ndarray, float]:
-    angle = math.acos(max(-1.0, min(1.0, (np.trace(r) - 1.0) / 2.0)))
-    if angle < 1e-12:
-        return np.array([0.0, 0.0, 1.0]), 0.0
-    if math.pi - angle < 1e-6:
-        # half-turn: the axis is the column of R + I of largest norm
-        m = r + np.eye(3)
-        k = m[:, int(np.argmax(np.linalg.norm(m, axis=0)))]
-        return k / np.linalg.norm(k), angle
-    k = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]]) / (2.0 * math.sin(angle))
-    return k, angle
-
-
-def _rotation(k: np.ndarray, angle: float) -> np.ndarray:
-    kx = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + math.sin(angle) * kx + (1.0 - math.cos(angle)) * (kx @ kx)
-
-
 class CartesianArm:
     def __init__(self, kinematics: Kinematics) -> None:
         self._kin = kinematics
@@ -93,7 +76,7 @@ class CartesianArm:
         p0 = np.array([start.x, start.y, start.z])
         p1 = np.array([target.x, target.y, target.z])
         r0 = _matrix(start)
-        k, angle = _axis_angle(r0.T @ _matrix(target))
+        k, angle = axis_angle(r0.T @ _matrix(target))
         length = float(np.linalg.norm(p1 - p0))
         turn = length <= 1e-9
         extent = math.degrees(angle) if turn else length
@@ -104,7 +87,7 @@ class CartesianArm:
         for i in range(1, count + 1):
             f = i / count
             p = p0 + (p1 - p0) * f
-            a, b, c = _abc(r0 @ _rotation(k, angle * f))
+            a, b, c = _abc(r0 @ rotation_about(k, angle * f))
             poses.append(Pose(float(p[0]), float(p[1]), float(p[2]), a, b, c, target.d))
         lengths = [extent * i / count for i in range(count + 1)]
         lengths[-1] = extent

@@ -87,7 +87,23 @@ def integrate_velocity(
     return p, v
 
 
-class JointJog:
+class _OneJoint:
+    """What a jog and a swing share: the one joint they drive (0-based) and whether they are done."""
+
+    def __init__(self, joint: int) -> None:
+        self._joint = joint - 1
+        self._finished = False
+
+    @property
+    def joints(self) -> frozenset[int]:
+        return frozenset((self._joint,))
+
+    @property
+    def finished(self) -> bool:
+        return self._finished
+
+
+class JointJog(_OneJoint):
     """`J#+` / `J#-`: one joint runs at ±VE until stopped; with soft limits enforced it brakes so that it
     comes to rest exactly at the limit and reports it."""
 
@@ -100,7 +116,7 @@ class JointJog:
         de: float,
         limits: Callable[[], Limits | None],
     ) -> None:
-        self._joint = joint - 1
+        super().__init__(joint)
         self._target = math.copysign(ve, direction)
         self._ac = ac
         self._de = de
@@ -108,15 +124,6 @@ class JointJog:
         self._limits = limits
         self._v = 0.0
         self._limit_side = 0
-        self._finished = False
-
-    @property
-    def joints(self) -> frozenset[int]:
-        return frozenset((self._joint,))
-
-    @property
-    def finished(self) -> bool:
-        return self._finished
 
     def stop(self) -> None:
         self._target = 0.0
@@ -257,25 +264,16 @@ class PathMove:
         return tuple(x + (y - x) * f for x, y in zip(a, b, strict=True))
 
 
-class Swing:
+class Swing(_OneJoint):
     """`J#<` / `J#>`: one joint moves back and forth between its far end and 0, until stopped."""
 
     def __init__(self, joint: int, ends_pulses: tuple[float, float], ve: float, ac: float, de: float) -> None:
-        self._joint = joint - 1
+        super().__init__(joint)
         self._ends = ends_pulses  # (far end, 0)
         self._ve, self._ac, self._de = ve, ac, de
         self._leg = 0
         self._move: PathMove | None = None
         self._stopping = False
-        self._finished = False
-
-    @property
-    def joints(self) -> frozenset[int]:
-        return frozenset((self._joint,))
-
-    @property
-    def finished(self) -> bool:
-        return self._finished
 
     def stop(self) -> None:
         self._stopping = True

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 from app.robot.params.model import DH
 
@@ -21,20 +21,12 @@ JOINT_AXES: tuple[Vector, ...] = (
 
 
 @dataclass(frozen=True, slots=True)
-class ArmGeometry:
-    """Lengths (mm) of the section 8 model, with the joint offsets and the constants the solvers need."""
-
-    h0: float
-    d1: float
-    h2: float
-    d3: float
-    h4: float
-    h5: float
-    d6: float
+class ArmGeometry(DH):
+    """The section 8 lengths of `DH` (mm), with the joint offsets and the constants the solvers need."""
 
     @classmethod
     def from_dh(cls, dh: DH) -> ArmGeometry:
-        return cls(dh.h0, dh.d1, dh.h2, dh.d3, dh.h4, dh.h5, dh.d6)
+        return cls(*(getattr(dh, f.name) for f in fields(DH)))
 
     @property
     def joint_offsets(self) -> tuple[Vector, ...]:

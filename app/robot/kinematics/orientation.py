@@ -65,3 +65,24 @@ def abc_from_matrix(rotation: np.ndarray) -> tuple[float, float, float]:
     """A, B, C (°) of a 3×3 rotation matrix; see `abc_from_rows`."""
     (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rotation.tolist()
     return abc_from_rows(r00, r01, r02, r10, r11, r12, r20, r21, r22)
+
+
+def axis_angle(rotation: np.ndarray) -> tuple[np.ndarray, float]:
+    """Unit axis and angle (rad, 0…π) of a 3×3 rotation matrix; the axis is +Z where there is no turn."""
+    angle = math.acos(max(-1.0, min(1.0, (float(np.trace(rotation)) - 1.0) / 2.0)))
+    if angle < 1e-12:
+        return np.array([0.0, 0.0, 1.0]), 0.0
+    if math.pi - angle < 1e-6:
+        # half-turn: the axis is the column of R + I of largest norm
+        m = rotation + np.eye(3)
+        k = m[:, int(np.argmax(np.linalg.norm(m, axis=0)))]
+        return k / np.linalg.norm(k), angle
+    r = rotation
+    k = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]]) / (2.0 * math.sin(angle))
+    return k, angle
+
+
+def rotation_about(axis: np.ndarray, angle: float) -> np.ndarray:
+    """The rotation matrix of `angle` (rad) about the unit `axis` (Rodrigues' formula)."""
+    kx = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return np.eye(3) + math.sin(angle) * kx + (1.0 - math.cos(angle)) * (kx @ kx)

@@ -7,7 +7,13 @@ import math
 import numpy as np
 import pytest
 
-from app.robot.kinematics.orientation import abc_from_matrix, matrix_from_abc, normalize_deg
+from app.robot.kinematics.orientation import (
+    abc_from_matrix,
+    axis_angle,
+    matrix_from_abc,
+    normalize_deg,
+    rotation_about,
+)
 
 
 def rz(deg: float) -> np.ndarray:
@@ -65,3 +71,20 @@ def test_normalize_deg(angle: float, expected: float) -> None:
 def test_normalize_deg_never_gives_negative_zero() -> None:
     assert math.copysign(1.0, normalize_deg(-0.0)) == 1.0
     assert math.copysign(1.0, normalize_deg(-360.0)) == 1.0
+
+
+@pytest.mark.parametrize(
+    ("a", "b", "c"), [(30.0, 150.0, -70.0), (0.0, 0.0, 0.0), (90.0, 180.0, 90.0), (0.0, 180.0, 0.0)]
+)
+def test_axis_and_angle_rebuild_the_rotation(a: float, b: float, c: float) -> None:
+    # the last two are half-turns, where the axis is read from R + I
+    rotation = rz(a) @ ry(b) @ rz(c)
+    axis, angle = axis_angle(rotation)
+    assert 0.0 <= angle <= math.pi and np.linalg.norm(axis) == pytest.approx(1.0, abs=1e-12)
+    assert np.allclose(rotation_about(axis, angle), rotation, atol=1e-9)
+
+
+def test_a_turn_about_z_has_the_z_axis_and_its_angle() -> None:
+    axis, angle = axis_angle(rz(40.0))
+    assert np.allclose(axis, (0.0, 0.0, 1.0)) and math.degrees(angle) == pytest.approx(40.0, abs=1e-12)
+    assert np.allclose(rotation_about(axis, math.radians(10.0)), rz(10.0), atol=1e-15)

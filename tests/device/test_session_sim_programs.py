@@ -4,71 +4,32 @@ sends lines while the program runs, and reads what the controller echoes and pri
 from __future__ import annotations
 
 import itertools
-import threading
-import time
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+from session_harness import SimSession, connected_session, wait_until
 
-from app.device.events import MessageReceived, SessionEvent
+from app.device.events import MessageReceived
 from app.device.file_transfer import upload
 from app.device.messages import ControlByte, EchoLine, Mode, ValueReply
 from app.device.protocol import Slot
-from app.device.session import Session, SessionOptions
-from app.device.simulator.controller import SimulatedController
 from app.robot.kinematics import make_kinematics
-from app.robot.params.document import vendor_parameters
 
-DATA = Path(__file__).resolve().parents[2] / "program" / "data"
-
-
-def wait_until(predicate: Callable[[], bool], timeout: float = 5.0, step: float = 0.01) -> bool:
-    """Wall time only for the link's threads to deliver; the controller's clock is advanced by the tests."""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if predicate():
-            return True
-        time.sleep(step)
-    return predicate()
-
-
-class Messages:
-    """What the session received, in order (its listener runs on the link's thread)."""
-
-    def __init__(self) -> None:
-        self.lock = threading.Lock()
-        self.items: list[object] = []
-
-    def __call__(self, event: SessionEvent) -> None:
-        if isinstance(event, MessageReceived):
-            with self.lock:
-                self.items.append(event.message)
-
-
-@dataclass(frozen=True)
-class SimSession:
-    session: Session
-    controller: SimulatedController
-    messages: Messages
+DATA = Path(__file__).resolve().parents[1] / "program" / "data"
 
 
 @pytest.fixture
 def sim(tmp_path: Path) -> Iterator[SimSession]:
-    messages = Messages()
-    session = Session(messages, SessionOptions(poll_hz=20.0), parameters=vendor_parameters())
-    session.connect(f"sim://?state={tmp_path}&clock=manual").result(5)
-    assert session.link is not None
-    assert wait_until(lambda: session.mode is not None), "no answer to 0x05"
-    yield SimSession(session, session.link.port.controller, messages)
-    session.close()
+    bench = connected_session(f"sim://?state={tmp_path}&clock=manual")
+    yield bench
+    bench.session.close()
 
 
 def shown(bench: SimSession) -> list[str]:
     """Echoed lines and printed values, in the order they arrived."""
-    with bench.messages.lock:
-        return [m.text for m in bench.messages.items if isinstance(m, EchoLine | ValueReply)]
+    received = (e.message for e in bench.events.of(MessageReceived))
+    return [m.text for m in received if isinstance(m, EchoLine | ValueReply)]
 
 
 def advance_until(bench: SimSession, done: Callable[[], bool], seconds: float, step: float = 0.05) -> bool:
