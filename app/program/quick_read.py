@@ -37,80 +37,26 @@ def builder(cls: type) -> Callable[..., Any]:
     setters = _setters(cls)
     if setters is None:
         return cls
-    new = object.__new__
-    if len(setters) == 3:
-        a, b, c = setters
+    return _slot_storer(cls, setters)
 
-        def build3(x: object, y: object, z: object) -> Any:
-            o = new(cls)
-            a(o, x)
-            b(o, y)
-            c(o, z)
-            return o
 
-        return build3
-    if len(setters) == 4:
-        a, b, c, d = setters
-
-        def build4(x: object, y: object, z: object, w: object) -> Any:
-            o = new(cls)
-            a(o, x)
-            b(o, y)
-            c(o, z)
-            d(o, w)
-            return o
-
-        return build4
-    if len(setters) == 5:
-        a, b, c, d, e = setters
-
-        def build5(x: object, y: object, z: object, w: object, v: object) -> Any:
-            o = new(cls)
-            a(o, x)
-            b(o, y)
-            c(o, z)
-            d(o, w)
-            e(o, v)
-            return o
-
-        return build5
-    if len(setters) == 6:
-        a, b, c, d, e, f = setters
-
-        def build6(x: object, y: object, z: object, w: object, v: object, u: object) -> Any:
-            o = new(cls)
-            a(o, x)
-            b(o, y)
-            c(o, z)
-            d(o, w)
-            e(o, v)
-            f(o, u)
-            return o
-
-        return build6
-    if len(setters) == 7:
-        a, b, c, d, e, f, g = setters
-
-        def build7(x: object, y: object, z: object, w: object, v: object, u: object, t: object) -> Any:
-            o = new(cls)
-            a(o, x)
-            b(o, y)
-            c(o, z)
-            d(o, w)
-            e(o, v)
-            f(o, u)
-            g(o, t)
-            return o
-
-        return build7
-
-    def build(*values: object) -> Any:
-        o = new(cls)
-        for set_field, value in zip(setters, values, strict=True):
-            set_field(o, value)
-        return o
-
-    return build
+def _slot_storer(cls: type, setters: list[Callable[[object, object], None]]) -> Callable[..., Any]:
+    """`build(v0, v1, …)`: a new `cls` with each value stored by its setter, one statement a setter (a
+    loop over them costs more than twice as much). Written as source and compiled, as the dataclasses
+    module makes the `__init__` it generates, so that one text serves every count of fields."""
+    count = range(len(setters))
+    stores = "".join(f"        s{k}(o, v{k})\n" for k in count)
+    source = (
+        f"def make(new, cls, {', '.join(f's{k}' for k in count)}):\n"
+        f"    def build({', '.join(f'v{k}' for k in count)}):\n"
+        "        o = new(cls)\n"
+        f"{stores}"
+        "        return o\n"
+        "    return build\n"
+    )
+    namespace: dict[str, Any] = {}
+    exec(source, namespace)
+    return namespace["make"](object.__new__, cls, *setters)  # type: ignore[no-any-return]
 
 
 def _plain_target_builder() -> Callable[[Axis, int | float, int, int, int], ins.AxisTarget]:
@@ -216,6 +162,8 @@ _CARTESIAN_MOTIONS = MappingProxyType(
     {m.value: m for m in ins.Motion if m.value in ("G20", "G21", "G40", "G41")}
 )
 _ARC_MOTIONS = MappingProxyType({"G22": ins.Motion.ARC_SECOND_POINT, "G23": ins.Motion.ARC_THIRD_POINT})
+_JOINT_SIX = ins.JOINT_AXES
+_POSE_SIX, _D = ins.CARTESIAN_AXES[:6], ins.CARTESIAN_AXES[6]
 
 _BLANK = re.compile(r"[ \t]*(//.*)?", re.DOTALL)
 _LABEL = re.compile(rf"[ \t]*G08[ \t]+({_NAME}):[ \t]*", re.ASCII)
@@ -289,7 +237,12 @@ def _whole(value: ins.Number | ins.Immediate | ins.Register) -> bool:
 def _read_joints(text: str) -> Read | None:
     m = _TAUGHT_JOINTS.fullmatch(text)
     if m is not None:
-        return _taught_joints(m)
+        # A taught joint point, the commonest line of all: `␣Jn=` is four characters, each value has a
+        # decimal point.
+        code, v1, v2, v3, v4, v5, v6, comment = m.groups()
+        targets = _six_targets(_JOINT_SIX, 3, float, v1, v2, v3, v4, v5, v6)
+        move = _joint_move(_JOINT_MOTIONS[code], targets, 0, targets[5].end)
+        return (move,), None if comment is None else m.start(8), _NO_TOKENS
     m = _JOINT_LINE.fullmatch(text)
     if m is not None:
         return _ordered(m, _JOINT_ORDER, _joint_move, _JOINT_MOTIONS)
@@ -299,9 +252,20 @@ def _read_joints(text: str) -> Read | None:
 def _read_cartesian(text: str) -> Read | None:
     m = _TAUGHT_POSE.fullmatch(text)
     if m is not None:
-        if m.group(1) in _ARC_MOTIONS:
-            return _taught_pose(m, _arc_point, _ARC_MOTIONS)
-        return _taught_pose(m, _cartesian_move, _CARTESIAN_MOTIONS)
+        # A taught Cartesian point: `␣X=` is three characters, D is optional.
+        code, vx, vy, vz, va, vb, vc, vd, comment = m.groups()
+        value = _lexed_number
+        targets = _six_targets(_POSE_SIX, 2, value, vx, vy, vz, va, vb, vc)
+        end = targets[5].end
+        if vd is not None:
+            s7 = end + 1
+            end = s7 + 2 + len(vd)
+            targets += (_plain_target(_D, value(vd), s7 + 2, s7, end),)
+        if code in _ARC_MOTIONS:
+            node = _arc_point(_ARC_MOTIONS[code], targets, 0, end)
+        else:
+            node = _cartesian_move(_CARTESIAN_MOTIONS[code], targets, 0, end)
+        return (node,), None if comment is None else m.start(9), _NO_TOKENS
     m = _CARTESIAN_LINE.fullmatch(text)
     if m is None:
         return _read_motion(text)
@@ -310,70 +274,34 @@ def _read_cartesian(text: str) -> Read | None:
     return _ordered(m, _CARTESIAN_ORDER, _cartesian_move, _CARTESIAN_MOTIONS)
 
 
-def _taught_joints(m: re.Match[str]) -> Read:
-    """A taught joint point: the commonest line of all, so written out for its six targets (a loop costs
-    a fifth more). `␣Jn=` is four characters; each value has a decimal point."""
-    code, v1, v2, v3, v4, v5, v6, comment = m.groups()
-    j1, j2, j3, j4, j5, j6 = ins.JOINT_AXES
+def _six_targets(
+    axes: tuple[Axis, ...], key: int, read: Callable[[str], int | float],
+    v1: str, v2: str, v3: str, v4: str, v5: str, v6: str,
+) -> tuple[ins.AxisTarget, ...]:  # fmt: skip
+    """The plain targets of six `axes` after a three-character code, one blank before each, `key`
+    characters of axis and `=` before each value; written out for the six (a loop costs a fifth more)."""
+    a1, a2, a3, a4, a5, a6 = axes
     plain = _plain_target
     s1 = 4
-    e1 = s1 + 3 + len(v1)
+    e1 = s1 + key + len(v1)
     s2 = e1 + 1
-    e2 = s2 + 3 + len(v2)
+    e2 = s2 + key + len(v2)
     s3 = e2 + 1
-    e3 = s3 + 3 + len(v3)
+    e3 = s3 + key + len(v3)
     s4 = e3 + 1
-    e4 = s4 + 3 + len(v4)
+    e4 = s4 + key + len(v4)
     s5 = e4 + 1
-    e5 = s5 + 3 + len(v5)
+    e5 = s5 + key + len(v5)
     s6 = e5 + 1
-    e6 = s6 + 3 + len(v6)
-    targets = (
-        plain(j1, float(v1), s1 + 3, s1, e1),
-        plain(j2, float(v2), s2 + 3, s2, e2),
-        plain(j3, float(v3), s3 + 3, s3, e3),
-        plain(j4, float(v4), s4 + 3, s4, e4),
-        plain(j5, float(v5), s5 + 3, s5, e5),
-        plain(j6, float(v6), s6 + 3, s6, e6),
+    e6 = s6 + key + len(v6)
+    return (
+        plain(a1, read(v1), s1 + key, s1, e1),
+        plain(a2, read(v2), s2 + key, s2, e2),
+        plain(a3, read(v3), s3 + key, s3, e3),
+        plain(a4, read(v4), s4 + key, s4, e4),
+        plain(a5, read(v5), s5 + key, s5, e5),
+        plain(a6, read(v6), s6 + key, s6, e6),
     )
-    move = _joint_move(_JOINT_MOTIONS[code], targets, 0, e6)
-    return (move,), None if comment is None else m.start(8), _NO_TOKENS
-
-
-def _taught_pose(
-    m: re.Match[str], node: Callable[..., Instruction], motions: MappingProxyType[str, ins.Motion]
-) -> Read:
-    """A taught Cartesian point, written out as the joint point is. `␣X=` is three characters."""
-    code, vx, vy, vz, va, vb, vc, vd, comment = m.groups()
-    x, y, z, a, b, c, d = ins.CARTESIAN_AXES
-    plain = _plain_target
-    value = _lexed_number
-    s1 = 4
-    e1 = s1 + 2 + len(vx)
-    s2 = e1 + 1
-    e2 = s2 + 2 + len(vy)
-    s3 = e2 + 1
-    e3 = s3 + 2 + len(vz)
-    s4 = e3 + 1
-    e4 = s4 + 2 + len(va)
-    s5 = e4 + 1
-    e5 = s5 + 2 + len(vb)
-    s6 = e5 + 1
-    e6 = s6 + 2 + len(vc)
-    targets = (
-        plain(x, value(vx), s1 + 2, s1, e1),
-        plain(y, value(vy), s2 + 2, s2, e2),
-        plain(z, value(vz), s3 + 2, s3, e3),
-        plain(a, value(va), s4 + 2, s4, e4),
-        plain(b, value(vb), s5 + 2, s5, e5),
-        plain(c, value(vc), s6 + 2, s6, e6),
-    )
-    end = e6
-    if vd is not None:
-        s7 = e6 + 1
-        end = s7 + 2 + len(vd)
-        targets += (plain(d, value(vd), s7 + 2, s7, end),)
-    return (node(motions[code], targets, 0, end),), None if comment is None else m.start(9), _NO_TOKENS
 
 
 def _lexed_number(text: str) -> int | float:

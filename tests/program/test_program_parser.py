@@ -445,6 +445,27 @@ def test_an_incomplete_header_is_reported_on_line_1() -> None:
     assert parse_program("WR=T_121\nx\n9\n").header is None
 
 
+@pytest.mark.parametrize("first", ["WR=T_05", "WR=T_121", "WR=T_", "FILE=X", "WR=ST,1", "WR=T_5,6"])
+def test_a_first_line_naming_no_program_slot_opens_no_header(first: str) -> None:
+    program = parse_program(f"{first}\nname\n9\nG08 END\n")
+    assert program.header is None
+    assert program.lines[0].number == 1
+
+
+def test_a_header_slot_of_either_case_reads_in_upper_case() -> None:
+    program = parse_program("file = t_7 //run file\nname // a comment\n 9 ;\nG08 END\n")
+    assert program.header is not None
+    assert (program.header.slot, program.header.name, program.header.stated_length) == ("T_7", "name", 9)
+
+
+def test_an_absurdly_long_stated_length_reads_without_raising() -> None:
+    digits = "9" * 5000  # more digits than int() converts
+    program = parse_program(f"WR=T_5\nx\n{digits}\nG08 END\n")
+    assert program.header is not None
+    assert (program.header.length_start, program.header.length_end) == (0, len(digits))
+    assert program.header.stated_length > len("G08 END\r\n")
+
+
 def test_line_ends_cr_lf_lf_and_lone_cr_each_end_a_line() -> None:
     program = parse_program("G08 A:\r\nG08 B:\nG08 C:\rG08 D:")
     assert [line.text for line in program.lines] == ["G08 A:", "G08 B:", "G08 C:", "G08 D:"]

@@ -261,3 +261,11 @@ def test_diff_is_by_key_with_missing_sides_and_numeric_equality() -> None:
         ("_old", "1", None), ("_vp", "10", "20"), ("_new", None, "x"),
     ]  # fmt: skip
     assert diff(a, a) == []
+
+
+def test_an_absurdly_long_header_length_is_read_not_raised() -> None:
+    from app.robot.params import ParamDocument
+
+    doc = ParamDocument.from_bytes(b"FILE=INI\r\nx\r\n" + b"1" * 5000 + b"\r\n_h0=1;\r\n")
+    assert doc.header is not None
+    assert not doc.header_length_ok
