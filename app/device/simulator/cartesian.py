@@ -12,7 +12,7 @@ import numpy as np
 
 from app.device.simulator.motion import JOINTS, CartesianLimitReached, MotionEvent, PathMove
 from app.robot.kinematics.base import CartesianAxis, Kinematics, Pose
-from app.robot.kinematics.orientation import axis_angle, rotation_about
+from app.robot.kinematics.orientation import abc_from_matrix, axis_angle, matrix_from_abc, rotation_about
 from app.robot.params.model import RobotParameters
 
 JOG_STEP_S = 0.004  # a Cartesian jog solves the kinematics every few ms, not every tick
@@ -28,30 +28,6 @@ def make_cartesian_arm(params: RobotParameters) -> CartesianArm | None:
         return CartesianArm(make_kinematics(params))
     except (ImportError, RuntimeError, ValueError):
         return None
-
-
-def _matrix(pose: Pose) -> np.ndarray:
-    """R = Rz(A) · Ry(B) · Rz(C) (protocol.md section 8)."""
-
-    def rz(t: float) -> np.ndarray:
-        c, s = math.cos(t), math.sin(t)
-        return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-    b = math.radians(pose.b)
-    ry = np.array([[math.cos(b), 0.0, math.sin(b)], [0.0, 1.0, 0.0], [-math.sin(b), 0.0, math.cos(b)]])
-    return rz(math.radians(pose.a)) @ ry @ rz(math.radians(pose.c))
-
-
-def _abc(r: np.ndarray) -> tuple[float, float, float]:
-    sin_b = math.hypot(r[0, 2], r[1, 2])
-    b = math.atan2(sin_b, r[2, 2])
-    if sin_b > 1e-9:
-        a, c = math.atan2(r[1, 2], r[0, 2]), math.atan2(r[2, 1], -r[2, 0])
-    elif r[2, 2] > 0:
-        a, c = math.atan2(r[1, 0], r[0, 0]), 0.0
-    else:
-        a, c = math.atan2(-r[1, 0], -r[0, 0]), 0.0
-    return math.degrees(a), math.degrees(b), math.degrees(c)
 
 
 class CartesianArm:
@@ -75,8 +51,8 @@ class CartesianArm:
         (then the coordinate is in degrees, one point per degree)."""
         p0 = np.array([start.x, start.y, start.z])
         p1 = np.array([target.x, target.y, target.z])
-        r0 = _matrix(start)
-        k, angle = axis_angle(r0.T @ _matrix(target))
+        r0 = matrix_from_abc(start.a, start.b, start.c)
+        k, angle = axis_angle(r0.T @ matrix_from_abc(target.a, target.b, target.c))
         length = float(np.linalg.norm(p1 - p0))
         turn = length <= 1e-9
         extent = math.degrees(angle) if turn else length
@@ -87,7 +63,7 @@ class CartesianArm:
         for i in range(1, count + 1):
             f = i / count
             p = p0 + (p1 - p0) * f
-            a, b, c = _abc(r0 @ rotation_about(k, angle * f))
+            a, b, c = abc_from_matrix(r0 @ rotation_about(k, angle * f))
             poses.append(Pose(float(p[0]), float(p[1]), float(p[2]), a, b, c, target.d))
         lengths = [extent * i / count for i in range(count + 1)]
         lengths[-1] = extent
