@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import itertools
 from collections import deque
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 from PySide6.QtCore import QAbstractListModel, QModelIndex, QPersistentModelIndex, Qt
 from PySide6.QtGui import QAction, QColor, QFont, QFontDatabase, QGuiApplication, QKeySequence
@@ -141,6 +141,12 @@ class TrafficModel(QAbstractListModel):
 
     def row_text(self, row: int, *, with_date: bool = False) -> str:
         return self._rows.row(self._shown[row], hex_view=self._hex, with_date=with_date)
+
+    def text_maker(self, *, with_date: bool = False) -> Callable[[], list[str]]:
+        """The rows shown now, as a function that formats them later on another thread (the records are
+        immutable; the thread gets its own formatter: only this snapshot is taken on the GUI thread)."""
+        entries, formatter, hex_view = list(self._shown), RowFormatter(self._rows.clock_offset), self._hex
+        return lambda: [formatter.row(e, hex_view=hex_view, with_date=with_date) for e in entries]
 
     def rows_text(self, rows: Iterable[int] | None = None, *, with_date: bool = False) -> list[str]:
         """The rows as shown (all of them where `rows` is None)."""
