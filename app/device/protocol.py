@@ -233,11 +233,6 @@ def cartesian_jog(axis: CartesianAxis, direction: JogDirection) -> bytes:
     return line(f"T{CartesianAxis(axis).value}{direction.value}")
 
 
-def cartesian_stop() -> bytes:
-    """The only way to stop a Cartesian jog: the stop line `0` (it stops every motion)."""
-    return stop_line()
-
-
 def _name(name: str, allowed: frozenset[str], what: str) -> str:
     word = name.strip().upper() if isinstance(name, str) else ""
     if word not in allowed:

@@ -175,12 +175,6 @@ class MainWindow(QMainWindow):
         self.help_menu.addAction(self.console.open_log_folder_action)
         self.help_menu.addAction(self._action(self.tr("&About RobotAnno Studio"), self.show_about))
 
-    def add_panel_dock(self, title: str, name: str, widget: QWidget, area: Qt.DockWidgetArea) -> QDockWidget:
-        """For panels built outside the window (jog, speed, position, console)."""
-        dock = self._add_dock(title, name, widget, area)
-        self.view_menu.addAction(dock.toggleViewAction())
-        return dock
-
     @Slot()
     def show_about(self) -> None:
         QMessageBox.about(

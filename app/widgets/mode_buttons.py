@@ -63,7 +63,3 @@ class ModeButtons(QWidget):
         for m, button in self._buttons.items():
             button.setChecked(m is mode)
         self._group.setExclusive(True)
-
-    def set_available(self, available: bool) -> None:
-        for button in self._buttons.values():
-            button.setEnabled(available)

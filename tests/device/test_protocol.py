@@ -120,10 +120,9 @@ def test_cartesian_jog_lines() -> None:
     assert protocol.cartesian_jog(CartesianAxis.X, JogDirection.PLUS) == b"TX+\r\n"
 
 
-def test_cartesian_stop_is_the_stop_line() -> None:
+def test_a_cartesian_jog_has_no_stop_of_its_own() -> None:
     with pytest.raises(ValueError, match=r"stop_line\(\)"):
         protocol.cartesian_jog(CartesianAxis.Z, JogDirection.STOP)
-    assert protocol.cartesian_stop() == b"0\r\n"
 
 
 def test_set_value_lines() -> None:
