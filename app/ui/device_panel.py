@@ -26,6 +26,7 @@ from app.ui.mode_rules import (
     mode_switch,
     pause_or_continue,
 )
+from app.ui.motion_confirmation import Answer, ConnectionMemory, ask, motion_question
 from app.widgets.mode_buttons import ModeButtons, mode_name
 
 
@@ -43,6 +44,8 @@ class DevicePanel(QWidget):
         self._mode: Mode | None = None
         self._busy_job: int | None = None
         self.servo_on: bool | None = None
+        self.known_run_program: str | None = None  # the name of T_0's program, once slot names are tracked
+        self._unasked = ConnectionMemory()
 
         self.mode_buttons = ModeButtons(self)
         modes = QGroupBox(self.tr("Mode"), self)
@@ -157,10 +160,29 @@ class DevicePanel(QWidget):
 
     @Slot(object)
     def _request_mode(self, mode: Mode) -> None:
-        if mode_switch(self._situation(), mode) is not None:
+        if mode_switch(self._situation(), mode) is not None or not self._motion_wanted(mode):
             return
         self._busy_job = self._session.set_mode(mode).id
         self._refresh()
+
+    def confirm_motion(self, mode: Mode) -> Answer:
+        """Asks before a mode that moves the arm by itself; tests replace it on the instance."""
+        degrees = self._session.positions.degrees(self._context.robot.parameters)
+        return ask(self, motion_question(mode, degrees, self.known_run_program))
+
+    def _motion_wanted(self, mode: Mode) -> bool:
+        if not self._unasked.needs_asking(mode):
+            return True
+        connection = self._unasked.connection
+        answer = self.confirm_motion(mode)
+        # The dialog runs its own event loop: the link may have closed, or the mode changed, meanwhile.
+        if answer is Answer.CANCEL or connection != self._unasked.connection:
+            return False
+        if mode_switch(self._situation(), mode) is not None:
+            return False
+        if answer is Answer.YES_UNTIL_DISCONNECT:
+            self._unasked.remember(mode)
+        return True
 
     def _servo(self, on: bool) -> None:
         self._session.servo(on)
@@ -188,6 +210,7 @@ class DevicePanel(QWidget):
     @Slot(object)
     def _on_state(self, event: StateChanged) -> None:
         self._state = event.state
+        self._unasked.note_state(event.state)
         if not event.state.is_open:
             self._mode = None
             self._busy_job = None

@@ -4,8 +4,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from PySide6.QtCore import QSettings
+from PySide6.QtCore import QCoreApplication, QSettings
 
+from app.device.events import JobKind
+from app.device.messages import Mode
+from app.device.ports import PortInfo
 from app.ui.application import build_context, build_window, create_application
 from app.ui.main_window import MainWindow
 from app.ui.settings import Settings
@@ -28,3 +31,18 @@ def open_window(qtbot, tmp_path: Path, connect: str | None = None) -> MainWindow
 def close_window(window: MainWindow) -> None:
     window.close()
     window.context.session.close()
+
+
+def connect_sim(qtbot, window: MainWindow, tmp_path: Path, options: str = "&clock=manual") -> None:
+    """Connects the window to `sim://` (state in `tmp_path/sim`) and waits until the jobs the window starts
+    on connect are over and the controller idles."""
+    port = PortInfo(f"sim://?state={tmp_path / 'sim'}{options}", "Simulated controller")
+    window.connection.connect_port(port, "gbk")
+    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.IDLE).isChecked(), timeout=5000)
+    # Jobs run one after another: once this one is done, those submitted on connect are done too.
+    window.context.session.submit(JobKind.QUERY, lambda job: None).result(30)
+    QCoreApplication.processEvents()  # what those jobs posted to the bridge meanwhile
+    buttons = window.mode_buttons
+    qtbot.waitUntil(
+        lambda: buttons.button(Mode.IDLE).isChecked() and buttons.button(Mode.DEBUG).isEnabled(), timeout=5000
+    )

@@ -16,6 +16,7 @@ from app.device.messages import Mode
 from app.device.ports import PortInfo
 from app.ui import settings as keys
 from app.ui.main_window import MainWindow
+from app.ui.motion_confirmation import Answer
 
 
 @pytest.fixture
@@ -73,6 +74,7 @@ def test_mode_buttons_switch_and_debug_commands_follow(qtbot, window: MainWindow
 
 def test_run_to_idle_goes_through_stop(qtbot, window: MainWindow, tmp_path, traffic) -> None:
     _connect_sim(qtbot, window, tmp_path)
+    window.device_panel.confirm_motion = lambda mode: Answer.YES  # Run asks first (test_motion_confirmation)
     window.mode_buttons.button(Mode.RUN).click()
     qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.RUN).isChecked(), timeout=5000)
     assert window.device_panel.pause.isEnabled()
