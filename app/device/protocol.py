@@ -17,7 +17,7 @@ from app.device.conventions import (
     checked_encoding,
 )
 from app.device.messages import ControlByte
-from app.robot.kinematics.base import CartesianAxis
+from app.robot.kinematics.base import CartesianAxis, Pose
 
 JOINTS = range(1, 7)
 
@@ -279,6 +279,13 @@ def move_joints(angles: Mapping[int, float] | Sequence[float], relative: bool = 
         raise ValueError("a joint move needs at least one joint")
     sep = "'" if relative else "="
     return line("G00 " + " ".join(f"J{j}{sep}{_decimal(a, f'J{j}')}" for j, a in items))
+
+
+def move_linear(pose: Pose) -> bytes:
+    """`G21 X=368.000 Y=0.000 Z=438.500 A=0.000 B=180.000 C=0.000 D=0.000`: the TCP on a straight line to
+    `pose` (mm and degrees, three decimals; D carried as given)."""
+    values = zip("XYZABCD", (pose.x, pose.y, pose.z, pose.a, pose.b, pose.c, pose.d), strict=True)
+    return line("G21 " + " ".join(f"{name}={_decimal(value, name)}" for name, value in values))
 
 
 def g07(name: str, value: int | float | str) -> bytes:

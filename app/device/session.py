@@ -36,7 +36,7 @@ from app.device.link import Link, LinkError, Origin, Traffic, open_serial
 from app.device.messages import ControlByte, Message, Mode, ModeReport, TeachPosition, ValueReply
 from app.device.positions import POSITION_QUERY_NAMES, JointPositions, PositionTracker
 from app.findings import Text
-from app.robot.kinematics.base import CartesianAxis
+from app.robot.kinematics.base import CartesianAxis, Pose
 from app.robot.params.model import RobotParameters
 
 M = TypeVar("M", bound=Message)  # the kind of reply a job waits for
@@ -414,6 +414,10 @@ class Session:
 
     def move_joints(self, angles: Mapping[int, float], relative: bool = False) -> None:
         self.send(protocol.move_joints(angles, relative=relative), Origin.JOG)
+
+    def move_linear(self, pose: Pose) -> None:
+        """`G21`: the TCP on a straight line from where the arm stands (or will, after the moves queued)."""
+        self.send(protocol.move_linear(pose), Origin.JOG)
 
     def set_value(self, name: str, value: int) -> None:
         self.send(protocol.set_value(name, value), Origin.USER)

@@ -15,13 +15,15 @@ from PySide6.QtCore import QEvent, QObject, Qt, Slot
 from PySide6.QtGui import QHideEvent, QShowEvent
 from PySide6.QtWidgets import QApplication, QMessageBox, QVBoxLayout, QWidget
 
+from app.device.conventions import TEACH_DECIMALS
 from app.device.events import StateChanged
 from app.device.messages import Alarm, ErrorReply, Message, Mode
 from app.device.motion_guard import Refusal
 from app.device.positions import JointPositions
 from app.device.protocol import JogDirection
 from app.device.session import SessionOptions
-from app.robot.kinematics.base import CartesianAxis, Kinematics
+from app.robot.kinematics.base import CartesianAxis, Pose
+from app.robot.kinematics.segment import Blocked, Obstacle, follow_line, line_path
 from app.ui import settings as keys
 from app.ui.context import StudioContext
 from app.ui.hold_jog import HoldJog, HoldState, StopReason
@@ -31,6 +33,7 @@ from app.widgets.jog_pad import JogKey, JogMode, JogPad
 
 SWING_END_DEG = 90.0  # `J#>` swings between 0° and +90°, `J#<` between 0° and −90°
 MAX_STEP_JUMP_DEG = 30.0  # a Cartesian step needing more of a joint would flip the arm, not nudge it
+LINE_CHECK_STEP_MM = 1.0  # a step's line is checked on the points of the controller's default UNIT
 REACHED_DEG = 0.01  # a step target this close counts as reached
 SETTLED_S = 1.0  # a step target not reached this long after it was sent, with the arm at rest: given up
 # Positions are polled while the session is in debug mode; the guard looks one poll period ahead.
@@ -286,37 +289,59 @@ class JogPanel(QWidget):
         self.pad.show_message(text.format(joint=joint, sign=sign, step=f"{abs(amount):g}"))
 
     def _cartesian_step(self, axis: CartesianAxis, amount: float) -> None:
+        """A straight G21 line to the moved pose, checked first on the points the controller will take."""
         base = self._base_degrees()
         if any(d is None for d in base):
             self._position_unknown()
             return
         joints = tuple(float(d) for d in base if d is not None)
-        target_joints = cartesian_step_target(self._context.robot.kinematics, joints, axis, amount)
+        robot = self._context.robot
         line = f"T{axis.value}{'+' if amount > 0 else '-'}"
-        if target_joints is None:
-            self.pad.show_message(
-                self.tr("{line} step refused: the target lies out of the arm's reach.").format(line=line),
-                warning=True,
-            )
+        start = robot.kinematics.fk(joints)
+        target = cartesian_step_pose(start, axis, amount)
+        path = line_path(start, target, LINE_CHECK_STEP_MM)
+        followed = follow_line(robot.kinematics, joints, path, robot.parameters.limits, MAX_STEP_JUMP_DEG)
+        if followed.blocked is not None:
+            self.pad.show_message(self._blocked_text(line, followed.blocked, path.turn), warning=True)
             return
-        if max(abs(t - j) for t, j in zip(target_joints, joints, strict=True)) > MAX_STEP_JUMP_DEG:
-            self.pad.show_message(
-                self.tr("{line} step refused: it would turn a joint by more than {limit:g}° (another "
-                        "posture of the arm).").format(line=line, limit=MAX_STEP_JUMP_DEG),
-                warning=True,
-            )  # fmt: skip
-            return
-        targets = dict(enumerate(target_joints, start=1))
-        refusal = self._context.robot.guard.check_move(targets)
-        if refusal is not None:
-            self._refuse(refusal)
-            return
-        self._session.move_joints(targets, relative=False)
-        self._expect(targets)
+        for point in followed.joints[1:]:
+            refusal = robot.guard.check_move(dict(enumerate(point, start=1)))
+            if refusal is not None:
+                self._refuse(refusal)
+                return
+        self._session.move_linear(target)
+        self._expect(dict(enumerate(followed.end, start=1)))
         unit = "mm" if axis.is_linear else "°"
         self.pad.show_message(
-            self.tr("{line} {step} {unit} step sent.").format(line=line, step=f"{abs(amount):g}", unit=unit)
+            self.tr("{line} {step} {unit} step sent (a straight G21 line).").format(
+                line=line, step=f"{abs(amount):g}", unit=unit
+            )
         )
+
+    def _blocked_text(self, line: str, blocked: Blocked, turn: bool) -> str:
+        """Why a Cartesian step was refused, naming the first point of its line the arm cannot take."""
+        where = self.tr("{along} {unit} into the line, at X {x} Y {y} Z {z} mm").format(
+            along=f"{blocked.along:.1f}",
+            unit="°" if turn else "mm",
+            x=f"{blocked.pose.x:.1f}",
+            y=f"{blocked.pose.y:.1f}",
+            z=f"{blocked.pose.z:.1f}",
+        )
+        if blocked.obstacle is Obstacle.JOINT_LIMIT:
+            text = (
+                self.tr("{line} step refused: {where}, J{joint} would pass its positive limit {limit}°.")
+                if blocked.side > 0
+                else self.tr("{line} step refused: {where}, J{joint} would pass its negative limit {limit}°.")
+            )
+            return text.format(line=line, where=where, joint=blocked.joint, limit=f"{blocked.limit_deg:g}")
+        if blocked.obstacle is Obstacle.POSTURE_FLIP:
+            text = self.tr(
+                "{line} step refused: {where}, the straight line needs J{joint} to jump by {jump}° (another "
+                "posture of the arm)."
+            )
+            return text.format(line=line, where=where, joint=blocked.joint, jump=f"{blocked.angle_deg:.0f}")
+        text = self.tr("{line} step refused: the straight line leaves the arm's reach {where}.")
+        return text.format(line=line, where=where)
 
     def _expect(self, targets: Mapping[int, float]) -> None:
         self._targets.update(targets)
@@ -427,13 +452,9 @@ class JogPanel(QWidget):
         super().hideEvent(event)
 
 
-def cartesian_step_target(
-    kinematics: Kinematics, joints: Sequence[float], axis: CartesianAxis, amount: float
-) -> tuple[float, ...] | None:
-    """Joints (°) that put the TCP `amount` mm further along X/Y/Z, or its pose angle A/B/C `amount` °
-    further, than `joints` put it; solved seeded at `joints`. None where out of reach."""
-    pose = kinematics.fk(joints)
+def cartesian_step_pose(start: Pose, axis: CartesianAxis, amount: float) -> Pose:
+    """The pose `amount` mm further along X/Y/Z, or with its angle A/B/C `amount` ° further, than `start`,
+    rounded as the G21 line carries it (three decimals), so that the host checks the line that is sent."""
     field = axis.value.lower()
-    target = replace(pose, **{field: getattr(pose, field) + amount})
-    result = kinematics.ik(target, joints)
-    return result.joints if result.reachable else None
+    moved = replace(start, **{field: getattr(start, field) + amount})
+    return Pose(*(round(value, TEACH_DECIMALS) for value in (*moved.as_tuple(), moved.d)))

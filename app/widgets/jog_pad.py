@@ -221,9 +221,9 @@ class JogPad(QWidget):
                     else self.tr("changes the angle {axis} of the tool by {sign}{step}°")
                 )
                 text = self.tr(
-                    "Step: {what}. The target is computed from the current joints by forward kinematics, "
-                    "solved back to joints seeded at the current ones, refused when out of reach, and sent "
-                    "as an absolute G00 joint move"
+                    "Step: {what} on a straight line (a G21 move to the target pose). The line is checked "
+                    "first, every millimetre or degree, and refused where it leaves the arm's reach, passes "
+                    "a joint limit or needs another posture of the arm"
                 )
                 what = what.format(
                     sign="+" if key.side > 0 else "−", step=f"{self.step:g}", axis=key.target.value

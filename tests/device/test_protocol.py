@@ -9,7 +9,7 @@ from app.device.conventions import format_teach_joint
 from app.device.messages import ControlByte
 from app.device.protocol import JogDirection, Slot, SlotKind
 from app.resources import vendor_parameter_ini
-from app.robot.kinematics.base import CartesianAxis
+from app.robot.kinematics.base import CartesianAxis, Pose
 
 # --- control bytes and lines --------------------------------------------------------------------
 
@@ -181,6 +181,16 @@ def test_move_joints_from_a_mapping_in_joint_order_and_relative() -> None:
 
 def test_move_joints_never_writes_minus_zero() -> None:
     assert protocol.move_joints({1: -0.0001}) == b"G00 J1=0.000\r\n"
+
+
+def test_move_linear_writes_the_g21_line_in_three_decimals() -> None:
+    assert (
+        protocol.move_linear(Pose(418.00049, -0.0001, 438.5, 0.0, 180.0, 0.0))
+        == b"G21 X=418.000 Y=0.000 Z=438.500 A=0.000 B=180.000 C=0.000 D=0.000\r\n"
+    )
+    assert protocol.move_linear(Pose(1, 2, 3, 4, 5, 6, 7.5)).endswith(b"C=6.000 D=7.500\r\n")
+    with pytest.raises(ValueError, match="Z must be a finite number"):
+        protocol.move_linear(Pose(0.0, 0.0, float("nan"), 0.0, 0.0, 0.0))
 
 
 @pytest.mark.parametrize(

@@ -224,7 +224,7 @@ def test_cartesian_step_moves_the_tool_by_the_step(qtbot, studio) -> None:
     kinematics = studio.context.robot.kinematics
     before = kinematics.fk(studio.controller.joints_deg)
     qtbot.mouseClick(panel.pad.button(JogKey(CartesianAxis.Z, -1)), Qt.MouseButton.LeftButton)
-    qtbot.waitUntil(lambda: any(line.startswith("G00 J1=") for line in studio.traffic.lines()), timeout=3000)
+    qtbot.waitUntil(lambda: any(line.startswith("G21 X=") for line in studio.traffic.lines()), timeout=3000)
     studio.advance_until_at_rest()
     after = kinematics.fk(studio.controller.joints_deg)
     assert after.z == pytest.approx(before.z - 10.0, abs=0.01)

@@ -8,15 +8,12 @@ import itertools
 import math
 from collections.abc import Sequence
 
-import numpy as np
-
 from app.device.simulator.motion import JOINTS, CartesianLimitReached, MotionEvent, PathMove
 from app.robot.kinematics.base import CartesianAxis, Kinematics, Pose
-from app.robot.kinematics.orientation import abc_from_matrix, axis_angle, matrix_from_abc, rotation_about
+from app.robot.kinematics.segment import line_path
 from app.robot.params.model import RobotParameters
 
 JOG_STEP_S = 0.004  # a Cartesian jog solves the kinematics every few ms, not every tick
-LINE_POINTS_MAX = 2000
 
 
 def make_cartesian_arm(params: RobotParameters) -> CartesianArm | None:
@@ -46,28 +43,10 @@ class CartesianArm:
         return self._kin.cartesian_step(joints_deg, axis, rate, dt)
 
     def line_path(self, start: Pose, target: Pose, unit_mm: float) -> tuple[list[Pose], list[float], bool]:
-        """G21/G41: poses every `unit_mm` on the straight line from `start` to `target` (orientation turning
-        evenly about one axis), `start` first; their path coordinates; whether it is a pure turn of the tool
-        (then the coordinate is in degrees, one point per degree)."""
-        p0 = np.array([start.x, start.y, start.z])
-        p1 = np.array([target.x, target.y, target.z])
-        r0 = matrix_from_abc(start.a, start.b, start.c)
-        k, angle = axis_angle(r0.T @ matrix_from_abc(target.a, target.b, target.c))
-        length = float(np.linalg.norm(p1 - p0))
-        turn = length <= 1e-9
-        extent = math.degrees(angle) if turn else length
-        if extent <= 1e-9:
-            return [start, start], [0.0, 0.0], turn
-        count = min(max(math.ceil(extent / (1.0 if turn else unit_mm)), 1), LINE_POINTS_MAX)
-        poses = [start]
-        for i in range(1, count + 1):
-            f = i / count
-            p = p0 + (p1 - p0) * f
-            a, b, c = abc_from_matrix(r0 @ rotation_about(k, angle * f))
-            poses.append(Pose(float(p[0]), float(p[1]), float(p[2]), a, b, c, target.d))
-        lengths = [extent * i / count for i in range(count + 1)]
-        lengths[-1] = extent
-        return poses, lengths, turn
+        """G21/G41: the points of `segment.line_path` (the ones the host checks a line on), their path
+        coordinates, and whether it is a pure turn of the tool (then the coordinate is in degrees)."""
+        path = line_path(start, target, unit_mm)
+        return list(path.poses), list(path.lengths), path.turn
 
     def solve_path(self, start_deg: Sequence[float], poses: Sequence[Pose]) -> list[tuple[float, ...]] | None:
         """Joint angles of each pose, each solved from the one before; None where one is out of reach."""

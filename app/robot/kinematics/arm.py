@@ -190,6 +190,11 @@ class ArmKinematics:
                 return None
         return tuple(limit.clamp(angle) for angle, limit in zip(joints, self._limits, strict=True))
 
+    def follow(self, joints_deg: Sequence[float], target: Pose) -> tuple[float, ...] | None:
+        q = np.array(_radians(_seed(joints_deg)))
+        position = np.array([target.x, target.y, target.z], dtype=float)
+        return self._newton(q, matrix_from_abc(target.a, target.b, target.c), position)
+
     def _newton(
         self, q: np.ndarray, target_rotation: np.ndarray, target_position: np.ndarray
     ) -> tuple[float, ...] | None:

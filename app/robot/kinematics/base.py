@@ -82,3 +82,9 @@ class Kinematics(Protocol):
         """Joints after moving the TCP along a base axis at `rate` mm/s (X Y Z) or turning it at `rate` °/s
         (A B C) for `dt` seconds; None where that would leave the reachable space or the joint limits."""
         ...
+
+    def follow(self, joints_deg: Sequence[float], target: Pose) -> tuple[float, ...] | None:
+        """Joints (°) at `target` reached from `joints_deg` by Newton steps, so in the same posture, the joint
+        limits not applied (to tell which joint a short move would carry past its limit); None where the
+        steps do not converge. Meant for short moves."""
+        ...
