@@ -43,6 +43,10 @@ ERR_HEADER = "header"
 ERR_TIMEOUT = "timeout"
 ERR_SERVO_OFF = "SERVO OFF"
 COPYRIGHT_TEXT = "ROBOTANNO 180521"
+# A query whose reply has not come this long is no longer waited for (its reply was lost). Far longer than
+# a late reply takes (a controller that answers only once the move in progress ends: seconds), so that a
+# late reply is still recognised as late and not taken by a later query of the same name.
+QUERY_FORGET_S = 30.0
 SOFT_LIMIT_TOLERANCE_DEG = 0.5
 CARTESIAN_JOG_MM_S = 100.0  # at VP 100 %
 CARTESIAN_JOG_DEG_S = 45.0  # at VP 100 %

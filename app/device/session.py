@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import threading
 import time
-from collections import deque
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import TypeVar
@@ -35,6 +34,7 @@ from app.device.jobs import Job, JobFailed, JobRunner
 from app.device.link import Link, LinkError, Origin, Traffic, open_serial
 from app.device.messages import ControlByte, Message, Mode, ModeReport, TeachPosition, ValueReply
 from app.device.positions import POSITION_QUERY_NAMES, JointPositions, PositionTracker
+from app.device.replies import MODE_QUERY, MessageLog, answered_kind
 from app.findings import Text
 from app.robot.kinematics.base import CartesianAxis, Pose
 from app.robot.params.model import RobotParameters
@@ -47,49 +47,6 @@ class SessionOptions:
     poll_hz: float = conventions.POLL_HZ_DEFAULT
     position_hz: float = 10.0  # `P=J#` while position polling is on (jogging)
     encoding: str = conventions.WIRE_ENCODING_DEFAULT
-
-
-class MessageLog:
-    """Recent messages with sequence numbers, so a job can wait for a reply that follows its request."""
-
-    def __init__(self, keep: int = 512) -> None:
-        self._items: deque[tuple[int, Message]] = deque(maxlen=keep)
-        self._seq = 0
-        self._cond = threading.Condition()
-
-    def mark(self) -> int:
-        with self._cond:
-            return self._seq
-
-    def add(self, message: Message) -> None:
-        with self._cond:
-            self._seq += 1
-            self._items.append((self._seq, message))
-            self._cond.notify_all()
-
-    def since(self, mark: int) -> list[tuple[int, Message]]:
-        """Messages after `mark`, with their sequence numbers, oldest first."""
-        with self._cond:
-            return [(seq, m) for seq, m in self._items if seq > mark]
-
-    def wait_for(
-        self, accept: Callable[[Message], bool], since: int, timeout: float, cancelled: Callable[[], bool]
-    ) -> Message | None:
-        """The first message after `since` that `accept`s, or None on timeout or cancel."""
-        deadline = time.monotonic() + timeout
-        with self._cond:
-            while True:
-                for seq, message in self._items:
-                    if seq > since and accept(message):
-                        return message
-                remaining = deadline - time.monotonic()
-                if remaining <= 0 or cancelled():
-                    return None
-                self._cond.wait(min(remaining, 0.05))
-
-    def wake(self) -> None:
-        with self._cond:
-            self._cond.notify_all()
 
 
 class Session:
@@ -115,7 +72,6 @@ class Session:
         self._answered = 0
         self._missed = 0
         self._poll_outstanding = False
-        self._queries_unanswered = 0  # 0x05 sent (by the poller or a job) and not yet answered
         self._poll_suspended = 0  # jobs that need the line quiet (file mode)
         self._positions = PositionTracker()
         self._position_polling = False
@@ -223,9 +179,9 @@ class Session:
             self._answered = self._missed = 0
             self._poll_outstanding = False
             self._poll_suspended = 0
-            self._queries_unanswered = 0
             self._mode = None
             self._decoder = Decoder(self._encoding)
+        self.log.forget()  # nothing sent on the last link will be answered on this one
         self._positions.forget()
         self._set_state(SessionState.ONLINE)
         self._send_query(Origin.POLL)
@@ -282,7 +238,6 @@ class Session:
             if isinstance(message, ModeReport):
                 with self._lock:
                     self._poll_outstanding = False
-                    self._queries_unanswered = max(0, self._queries_unanswered - 1)
                     self._answered += 1
                     changed_health = self._missed != 0
                     self._missed = 0
@@ -292,7 +247,7 @@ class Session:
                 if changed_health or self._answered % 4 == 1:
                     self._emit(HealthChanged(self._answered, self._missed))
             positions = self._positions.update(message, time.monotonic(), self.parameters)
-            self.log.add(message)
+            self.log.add(message)  # counts off the query it answers
             self._emit(MessageReceived(message))
             if positions is not None:
                 self._emit(PositionChanged(positions))
@@ -307,11 +262,7 @@ class Session:
         )
 
     def _send_query(self, origin: Origin) -> None:
-        link = self._link
-        if link is not None:
-            with self._lock:
-                self._queries_unanswered += 1
-            link.send(protocol.control(ControlByte.QUERY), origin)
+        self.send(protocol.control(ControlByte.QUERY), origin)
 
     def _poll_loop(self) -> None:
         mode_period = 1.0 / self._options.poll_hz
@@ -352,7 +303,7 @@ class Session:
             link = self._link
         if link is not None:
             queries = b"".join(protocol.query(name) for name in POSITION_QUERY_NAMES)
-            link.send(queries, Origin.POLL)
+            self.log.ask(queries, lambda data: link.send(data, Origin.POLL))  # their replies are counted off
 
     def poll_positions(self, on: bool) -> None:
         """`P=J1` … `P=J6` at `position_hz` while on and in debug mode (for jogging near limits)."""
@@ -368,11 +319,11 @@ class Session:
         with self._lock:
             self._poll_suspended += 1
         deadline = time.monotonic() + settle
-        while self._queries_unanswered and time.monotonic() < deadline:
+        while self.log.unanswered(MODE_QUERY) and time.monotonic() < deadline:
             self.wait_for(job, _is_mode_report, self.log.mark(), 0.05)
         with self._lock:
             self._poll_outstanding = False
-            self._queries_unanswered = 0  # a reply lost on the line must not hold up the next wait
+            self.log.forget(MODE_QUERY)  # a reply lost on the line must not hold up the next wait
 
     def resume_polling(self) -> None:
         with self._lock:
@@ -380,9 +331,10 @@ class Session:
 
     # --- sending --------------------------------------------------------------------------------
     def send(self, data: bytes, origin: Origin = Origin.USER) -> int | None:
-        """Queue raw bytes (console, commands). None when not connected."""
+        """Queue raw bytes (console, commands). None when not connected. Queries in them (`0x05`,
+        `P=NAME`) are counted, so that their replies are not taken for the answer to another query."""
         link = self._link
-        return None if link is None else link.send(data, origin)
+        return None if link is None else self.log.ask(data, lambda d: link.send(d, origin)).ticket
 
     def send_line(self, text: str, origin: Origin = Origin.USER) -> int | None:
         return self.send(protocol.line(text, self._encoding), origin)
@@ -464,22 +416,15 @@ class Session:
 
     def ask_mode(self, job: Job, timeout: float = 0.5) -> Mode | None:
         """Send 0x05 and wait for its answer; None when none came (file mode, or no controller).
-        Answers to earlier queries still on the line are passed over: the last one counts."""
-        self.require_link()
-        mark = self.log.mark()
-        self._send_query(Origin.SYSTEM)
-        deadline = time.monotonic() + timeout
-        latest: ModeReport | None = None
-        while True:
-            remaining = deadline - time.monotonic()
-            if remaining <= 0 or self.wait_for(job, _is_mode_report, mark, remaining) is None:
-                return latest.mode if latest is not None else None
-            for seq, message in self.log.since(mark):
-                mark = seq
-                if isinstance(message, ModeReport):
-                    latest = message
-            if self._queries_unanswered == 0 and latest is not None:
-                return latest.mode
+        Answers to earlier queries still on the line are passed over. Where the answer does not come
+        (one lost on the line leaves one query too many counted), the latest answer seen counts."""
+        link = self.require_link()
+        asked = self.log.ask(protocol.control(ControlByte.QUERY), lambda d: link.send(d, Origin.SYSTEM))
+        reply = self.wait_for(job, _is_mode_report, asked.mark, timeout, asked.ahead[MODE_QUERY])
+        if isinstance(reply, ModeReport):
+            return reply.mode
+        latest = [m for _, m in self.log.since(asked.mark) if isinstance(m, ModeReport)]
+        return latest[-1].mode if latest else None
 
     def query(self, name: str, timeout: float = 1.0) -> Job:
         """`P=NAME`; the job's result is the ValueReply."""
@@ -494,7 +439,6 @@ class Session:
                     f"no reply to P={name} within {timeout:g} s",
                     f"{timeout:g} 秒内没有收到 P={name} 的应答",
                 ),
-                lambda reply: reply.name.upper() == name.upper(),
             )
 
         return self.submit(JobKind.QUERY, work)
@@ -542,12 +486,15 @@ class Session:
 
     def note_mode(self, mode: Mode | None) -> None:
         """A job that knows the mode without 0x05 (file mode is silent) records it."""
+        if mode is Mode.FILE:
+            self.log.forget(MODE_QUERY)  # the 0x05 that found file mode silent is answered by nobody
         self._set_mode(mode)
 
     def wait_for(
-        self, job: Job, accept: Callable[[Message], bool], since: int, timeout: float
+        self, job: Job, accept: Callable[[Message], bool], since: int, timeout: float, skip: int = 0
     ) -> Message | None:
-        reply = self.log.wait_for(accept, since, timeout, lambda: job.cancelled)
+        """The first message after `since` that `accept`s once `skip` such have passed (MessageLog)."""
+        reply = self.log.wait_for(accept, since, timeout, lambda: job.cancelled, skip)
         job.check_cancelled()
         return reply
 
@@ -561,13 +508,21 @@ class Session:
         matches: Callable[[M], bool] | None = None,
     ) -> M:
         """Send `line` (queued after what went before) and return the first `reply_type` message after it
-        that `matches`; JobFailed saying `no_reply` where none came within `timeout`."""
+        that `matches`; JobFailed saying `no_reply` where none came within `timeout`. Where `line` is one
+        query (`P=NAME`, 0x05), the reply is the one to it: replies to the same query sent before and still
+        on the line are passed over, and a reply that comes after the timeout is taken by nobody."""
         link = self.require_link()
-        mark = self.log.mark()
-        link.send(line, Origin.USER)
-        reply = self.wait_for(
-            job, lambda m: isinstance(m, reply_type) and (matches is None or matches(m)), mark, timeout
-        )
+        asked = self.log.ask(line, lambda d: link.send(d, Origin.USER))
+        kind = asked.kind
+
+        def accept(m: Message) -> bool:
+            return (
+                isinstance(m, reply_type)
+                and (kind is None or answered_kind(m) == kind)
+                and (matches is None or matches(m))
+            )
+
+        reply = self.wait_for(job, accept, asked.mark, timeout, 0 if kind is None else asked.ahead[kind])
         if not isinstance(reply, reply_type):
             raise JobFailed(no_reply)
         return reply

@@ -90,6 +90,7 @@ class MainWindow(QMainWindow):
         self.connection.disconnecting.connect(self.jog_panel.stop_all_motion)
         self.device_panel.servo_changed.connect(self._show_servo)
         context.robot.changed.connect(self._show_safety)
+        self._failure_shown: tuple[JobKind, str] | None = None  # the job failure the status bar shows
         context.bridge.job_finished.connect(self._on_job_finished)
         context.bridge.mode_changed.connect(self.status.show_mode)
         context.bridge.health_changed.connect(self.status.show_health)
@@ -202,7 +203,13 @@ class MainWindow(QMainWindow):
             text = self.tr("{job} failed: {error}")
             error = event.error.pick(message_language())
             # Shown for a while, then gone: a stale failure must not look like the present state.
-            self.statusBar().showMessage(text.format(job=self._job_name(event.kind), error=error), 15_000)
+            message = text.format(job=self._job_name(event.kind), error=error)
+            self.statusBar().showMessage(message, 15_000)
+            self._failure_shown = (event.kind, message)
+        elif self._failure_shown == (event.kind, self.statusBar().currentMessage()):
+            # A failure still shown is over once a job of its kind succeeds: it must not stand beside a
+            # panel's "confirmed" as if it were the present state.
+            self.statusBar().clearMessage()
 
     def _job_name(self, kind: JobKind) -> str:
         return {

@@ -6,6 +6,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from enum import Enum
+from functools import partial
 
 from PySide6.QtCore import QObject, Qt, QTimer, Signal, Slot
 from PySide6.QtWidgets import (
@@ -34,6 +35,11 @@ VE_MIN = 100
 ACCEL_MIN = 1_000
 ACCEL_MAX = 1_000_000
 _PRESET_ORDER = ("slow", "normal", "fast")
+# A value sent during a move waits for the move's end, while its query is answered at once with the value
+# before it: a different answer is asked again this often, so many times (a move of the jog pad ends well
+# within those 15 s).
+RECHECK_MS = 500
+RECHECKS = 30
 
 
 @dataclass(frozen=True, slots=True)
@@ -222,7 +228,7 @@ class SpeedPanel(QWidget):
         self._session = context.session
         self._connected = context.session.state.is_open
         self._mode: Mode | None = context.session.mode
-        self._queries: dict[int, tuple[Job, str, int | None]] = {}  # job id -> job, name, value sent
+        self._queries: dict[int, tuple[Job, str, int | None, int]] = {}  # id -> job, name, sent, rechecks
         self._latest: dict[str, int] = {}  # name -> id of the newest query (older answers are stale)
         self._confirmed = SpeedValues()
         params = context.robot.parameters
@@ -328,11 +334,16 @@ class SpeedPanel(QWidget):
         else:
             self.controls[name].show_confirmation(Confirmation.UNKNOWN)
 
-    def _ask(self, name: str, expected: int | None) -> None:
+    def _ask(self, name: str, expected: int | None, rechecks: int = RECHECKS) -> None:
         job = self._session.query(name)
-        self._queries[job.id] = (job, name, expected)
+        self._queries[job.id] = (job, name, expected, rechecks)
         self._latest[name] = job.id
-        self.controls[name].show_confirmation(Confirmation.PENDING)
+        if rechecks == RECHECKS:  # a recheck leaves the difference shown until it is resolved
+            self.controls[name].show_confirmation(Confirmation.PENDING)
+
+    def _recheck(self, name: str, expected: int, rechecks: int, job_id: int) -> None:
+        if self._latest.get(name) == job_id and self._available():  # no newer value went out since
+            self._ask(name, expected, rechecks)
 
     def read_from_controller(self) -> None:
         """`P=VE`, `P=AC`, `P=DE`: show what the controller holds (on entering debug mode)."""
@@ -345,7 +356,7 @@ class SpeedPanel(QWidget):
         entry = self._queries.pop(event.job_id, None)
         if entry is None:
             return
-        job, name, expected = entry
+        job, name, expected, rechecks = entry
         if self._latest.get(name) != event.job_id:
             return  # a newer value went out since: this answer is stale
         control = self.controls[name]
@@ -365,6 +376,9 @@ class SpeedPanel(QWidget):
         else:
             control.show_confirmation(Confirmation.DIFFERENT, reported)
             self._set_confirmed(name, reported)
+            if expected is not None and rechecks > 0:
+                recheck = partial(self._recheck, name, expected, rechecks - 1, event.job_id)
+                QTimer.singleShot(RECHECK_MS, self, recheck)
 
     # --- presets --------------------------------------------------------------------------------
     def _presets(self) -> dict[str, dict[str, int]]:

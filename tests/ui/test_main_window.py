@@ -149,3 +149,22 @@ def test_the_port_and_layout_are_remembered(qtbot, tmp_path) -> None:
         assert not again.docks["safety_dock"].isVisible()
     finally:
         close_window(again)
+
+
+def test_a_failure_in_the_status_bar_is_cleared_by_the_next_success_of_its_kind(
+    qtbot, window: MainWindow, tmp_path
+) -> None:
+    _connect_sim(qtbot, window, tmp_path)
+    window.mode_buttons.button(Mode.DEBUG).click()
+    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.DEBUG).isChecked(), timeout=5000)
+    session, bar = window.context.session, window.statusBar()
+    with session.link.port.controller.lock:  # the controller takes nothing in: the query gets no reply
+        session.query("DE", timeout=0.2)
+        qtbot.waitUntil(lambda: "The query failed: no reply to P=DE" in bar.currentMessage(), timeout=5000)
+    failure = bar.currentMessage()
+    with qtbot.waitSignal(window.context.bridge.job_finished, timeout=5000):
+        session.teach()  # another kind of job: the query's failure stays
+    assert bar.currentMessage() == failure
+    with qtbot.waitSignal(window.context.bridge.job_finished, timeout=5000):
+        session.query("DE")
+    qtbot.waitUntil(lambda: bar.currentMessage() == "", timeout=5000)

@@ -98,3 +98,20 @@ def test_outside_debug_mode_the_controls_are_disabled(qtbot, studio) -> None:
     panel.controls["VE"].commit()
     qtbot.wait(50)
     assert _sets(studio, "VE") == []
+
+
+def test_a_value_sent_during_a_move_is_confirmed_once_the_move_has_ended(qtbot, studio) -> None:
+    panel = _panel(qtbot, studio)
+    control = panel.controls["DE"]
+    studio.session.move_joints({1: 90})  # about 8 s at VE 10,000
+    qtbot.waitUntil(lambda: studio.traffic.count("G00 J1=90.000") == 1, timeout=5000)
+    studio.advance(1.0)
+    assert not studio.controller.at_rest
+    control.spin.setValue(50_000)
+    control.commit()
+    # The setting waits behind the move; its query is answered at once, with the value before it.
+    qtbot.waitUntil(lambda: control.state is Confirmation.DIFFERENT, timeout=5000)
+    assert panel.confirmed.de == 100_000 and studio.controller.machine.settings.de == 100_000
+    studio.advance_until_at_rest()
+    qtbot.waitUntil(lambda: control.state is Confirmation.CONFIRMED, timeout=5000)  # asked again
+    assert panel.confirmed.de == 50_000 and studio.controller.machine.settings.de == 50_000

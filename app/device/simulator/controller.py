@@ -346,9 +346,24 @@ class SimulatedController:
             self.machine.stop_all()
 
     def _on_line(self, line: bytes) -> None:
-        if self._mode in (Mode.DEBUG, Mode.RUN, Mode.HOMING):
-            self._queue.append(line)
-        # [convention] lines arriving in idle (and reset) mode are ignored
+        if self._mode not in (Mode.DEBUG, Mode.RUN, Mode.HOMING):
+            return  # [convention] lines arriving in idle (and reset) mode are ignored
+        command = c.parse_debug_line(line)
+        if self._taken_at_once(command):
+            assert command is not None
+            # [convention] read as it arrives, also while a move or a program line runs (protocol.md
+            # section 3): the lines before it that can run now go first, those held back by a move stay
+            self._run_lines()
+            self._debug.execute(command, line)
+            return
+        self._queue.append(line)
+
+    def _taken_at_once(self, command: c.DebugCommand | None) -> bool:
+        """Queries in every mode that takes lines; in debug mode jogs and `J#0` too (motion lines and
+        settings wait for the move in progress)."""
+        if isinstance(command, c.Query):
+            return True
+        return self._mode is Mode.DEBUG and isinstance(command, c.Jog | c.JogStop | c.CartesianJog)
 
     def _drop_lines(self) -> None:
         self._queue.clear()
@@ -389,7 +404,8 @@ class SimulatedController:
 
     def _run_lines(self) -> None:
         """Debug commands, serial program lines and the program's instructions, each once what the one
-        before started has finished: serial lines go first, at the next instruction boundary."""
+        before started has finished: serial lines go first, at the next instruction boundary. (Queries,
+        jogs and `J#0` do not wait here: `_on_line` takes them at once.)"""
         runner = self._runner
         while self._mode in (Mode.DEBUG, Mode.RUN, Mode.HOMING) and self._pause is None:
             current = self._current

@@ -1,7 +1,8 @@
 """Acting on one debug command (protocol.md section 3); program lines go to the program runner.
 
 The controller hands every complete line of debug mode that `commands.parse_debug_line` reads to
-`DebugExecutor`, and waits for the activity it returns before it takes the next line."""
+`DebugExecutor`, in order behind the move in progress; queries, jogs and `J#0` as they arrive, also
+during a move (and queries in run and homing mode too)."""
 
 from __future__ import annotations
 

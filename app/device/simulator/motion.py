@@ -382,9 +382,10 @@ class MotionEngine:
         self._running, self._waiting = [], []
 
     def stop_joint(self, joint: int) -> None:
-        """Stop what drives joint 1…6 alone (a jog or swing); a move of all joints is not touched."""
+        """Stop what drives joint 1…6: a jog or swing, or a move that drives it with others (its joints
+        arrive together, so they stop together, with the move's deceleration)."""
         for a in (*self._running, *self._waiting):
-            if a.joints == frozenset((joint - 1,)):
+            if joint - 1 in a.joints:
                 a.stop()
 
     def step(self, dt: float) -> list[MotionEvent]:

@@ -60,8 +60,10 @@ def test_tcp_server_answers_a_plain_socket_client_and_keeps_state_between_client
         with socket.create_connection(("127.0.0.1", port), timeout=5.0) as client:
             client.sendall(b"\x05")
             assert client.recv(1) == bytes([IDLE])
-            client.sendall(bytes([DEBUG]) + b"G00 J1=0.25\r\nP=J1\r\nG09 COPYRIGHT\r\n")
-            assert recv_until(client, b"\r\n", 20) == b"J1=222\r\nROBOTANNO 180521\r\n"
+            client.sendall(bytes([DEBUG]) + b"G00 J1=0.25\r\nG09 COPYRIGHT\r\n")  # G09 waits for the move
+            assert recv_until(client, b"\r\n") == b"ROBOTANNO 180521\r\n"
+            client.sendall(b"P=J1\r\n")
+            assert recv_until(client, b"\r\n") == b"J1=222\r\n"
             with socket.create_connection(("127.0.0.1", port), timeout=5.0) as second:
                 assert second.recv(10) == b""  # one client at a time: the second is closed at once
         with socket.create_connection(("127.0.0.1", port), timeout=5.0) as again:

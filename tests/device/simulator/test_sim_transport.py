@@ -117,7 +117,9 @@ def test_wall_clock_runs_motion_by_itself() -> None:
     ser = open_sim(clock="wall")
     ser.timeout = 2.0
     try:
-        ser.write(bytes([DEBUG]) + b"G00 J1=0.5\r\nP=J1\r\n")  # the query waits for the move
+        ser.write(bytes([DEBUG]) + b"G00 J1=0.5\r\nG09 COPYRIGHT\r\n")  # G09 waits for the move
+        assert ser.read_until(b"\r\n") == b"ROBOTANNO 180521\r\n"
+        ser.write(b"P=J1\r\n")
         assert ser.read_until(b"\r\n") == b"J1=444\r\n"
         assert ser.controller.joints_deg[0] == 0.5
     finally:
