@@ -7,6 +7,7 @@ from enum import Enum
 
 from app.device.link import Traffic
 from app.device.messages import Message, Mode
+from app.device.position_trust import PositionTrust
 from app.device.positions import JointPositions
 from app.findings import Text
 
@@ -80,6 +81,13 @@ class PositionChanged:
 
 
 @dataclass(frozen=True, slots=True)
+class PositionTrustChanged:
+    """Whether the position counters can be trusted changed (a soft reset, homing, a confirmed pose)."""
+
+    trust: PositionTrust
+
+
+@dataclass(frozen=True, slots=True)
 class TrafficPassed:
     traffic: Traffic
 
@@ -106,6 +114,7 @@ SessionEvent = (
     | HealthChanged
     | MessageReceived
     | PositionChanged
+    | PositionTrustChanged
     | TrafficPassed
     | JobProgress
     | JobFinished

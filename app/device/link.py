@@ -230,9 +230,11 @@ class Link:
                     # Only 0x18 may cut into a message being written (the controller acts on it even
                     # mid-body); any other byte would land inside a line or a file body, so other urgent
                     # bytes wait for the message's end: messages are single lines, except file uploads.
-                    urgent = [u for u in self._urgent if u.data == SOFT_RESET]
-                    for u in urgent:
-                        self._urgent.remove(u)
+                    # It cuts in only once the message has begun, and not past other urgent bytes waiting:
+                    # urgent bytes keep the order they were asked in (an emergency stop's stop, 0x10, 0x18).
+                    urgent = []
+                    while item.sent and self._urgent and self._urgent[0].data == SOFT_RESET:
+                        urgent.append(self._urgent.popleft())
                 for u in urgent:
                     self._write(u.data, u.origin)
                     u.sent = len(u.data)

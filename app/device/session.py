@@ -18,6 +18,7 @@ import serial
 
 from app.device import conventions, protocol
 from app.device.decoder import Decoder
+from app.device.emergency_stop import EStopPart, emergency_stop_parts
 from app.device.events import (
     TRANSITIONS,
     HealthChanged,
@@ -25,14 +26,16 @@ from app.device.events import (
     MessageReceived,
     ModeChanged,
     PositionChanged,
+    PositionTrustChanged,
     SessionEvent,
     SessionState,
     StateChanged,
     TrafficPassed,
 )
 from app.device.jobs import Job, JobFailed, JobRunner
-from app.device.link import Link, LinkError, Origin, Traffic, open_serial
+from app.device.link import Direction, Link, LinkError, Origin, Traffic, open_serial
 from app.device.messages import ControlByte, Message, Mode, ModeReport, TeachPosition, ValueReply
+from app.device.position_trust import PositionTrust, TrustWatch
 from app.device.positions import POSITION_QUERY_NAMES, JointPositions, PositionTracker
 from app.device.replies import MODE_QUERY, MessageLog, answered_kind
 from app.findings import Text
@@ -74,6 +77,7 @@ class Session:
         self._poll_outstanding = False
         self._poll_suspended = 0  # jobs that need the line quiet (file mode)
         self._positions = PositionTracker()
+        self._trust = TrustWatch()
         self._position_polling = False
         self._port: serial.SerialBase | None = None  # kept after a loss, to reopen the same adapter
         self._closer: threading.Thread | None = None
@@ -123,8 +127,13 @@ class Session:
         with self._lock:
             if mode is self._mode:
                 return
-            self._mode = mode
+            before, self._mode = self._mode, mode
         self._emit(ModeChanged(mode))
+        self._emit_trust(self._trust.mode_seen(before, mode))
+
+    def _emit_trust(self, changed: PositionTrust | None) -> None:
+        if changed is not None:
+            self._emit(PositionTrustChanged(changed))
 
     # --- connecting -----------------------------------------------------------------------------
     def connect(self, url: str, encoding: str | None = None) -> Job:
@@ -134,6 +143,7 @@ class Session:
                 self._detach_link()
                 self._set_state(SessionState.DISCONNECTED, "reconnecting")
             self._port = None
+            self._emit_trust(self._trust.connected_afresh())  # trusted, as before the trust existed
             self._set_state(SessionState.CONNECTING)
             self._url = url
             self._encoding = encoding or self._options.encoding
@@ -230,6 +240,15 @@ class Session:
     # --- incoming -------------------------------------------------------------------------------
     def _on_traffic(self, traffic: Traffic) -> None:
         self._emit(TrafficPassed(traffic))
+        if traffic.direction is Direction.OUT:
+            # Every byte the host writes passes here (e-stop, mode changes, the console's raw bytes).
+            params = self.parameters
+            changed = self._trust.sent(traffic.data, params is None or params.soft_reset_enabled)
+            if changed is PositionTrust.NOT_HOMED:
+                # The counters restart at `_rePosJ#`: what was read before no longer holds.
+                self._positions.forget()
+                self._emit(PositionChanged(self._positions.current()))
+            self._emit_trust(changed)
 
     def _on_bytes(self, data: bytes) -> None:
         with self._lock:
@@ -313,6 +332,10 @@ class Session:
     def positions(self) -> JointPositions:
         return self._positions.current()
 
+    @property
+    def position_trust(self) -> PositionTrust:
+        return self._trust.trust
+
     def suspend_polling(self, job: Job, settle: float = 0.5) -> None:
         """No more polls; returns once every 0x05 sent is answered (or `settle` s have passed), so that
         a mode report arriving afterwards answers a query of the caller's own."""
@@ -387,19 +410,33 @@ class Session:
         self.send(protocol.clear_position())
 
     # --- emergency stop -------------------------------------------------------------------------
-    def emergency_stop(self) -> None:
-        """0x18 where the parameter file enables it (resets the board in every mode), else `0` then 0x10.
-        Everything queued is dropped and running jobs are cancelled."""
+    def emergency_stop(self) -> tuple[EStopPart, ...]:
+        """Ahead of everything queued (which is dropped; running jobs are cancelled): the stop of the current
+        mode, 0x10, and 0x18 only in addition where the parameter file has `_flagSoftRst=1`, since 0x18
+        alone stops nothing on a board without the o14 relay (the table is in `emergency_stop.py`).
+        Returns what was sent, in order; nothing when not connected."""
         link = self._link
-        if link is None:
-            return
+        if link is None or not link.is_open:
+            return ()
         self._jobs.cancel_all()
         params = self.parameters
-        if params is not None and params.soft_reset_enabled:
-            link.send_urgent(protocol.control(ControlByte.SOFT_RESET), Origin.USER, discard_queued=True)
-        else:
-            link.send_urgent(protocol.control(ControlByte.STOP), Origin.USER, discard_queued=True)
-            link.send_urgent(protocol.control(ControlByte.IDLE), Origin.USER)
+        parts = emergency_stop_parts(self._mode, params is not None and params.soft_reset_enabled)
+        for index, part in enumerate(parts):
+            link.send_urgent(part.wire, Origin.USER, discard_queued=index == 0)
+        return parts
+
+    def confirm_power_on_pose(self) -> bool:
+        """The technician says the arm stands at its power-on pose: in debug mode the counters are set to
+        the power-on angles (`P J#=n`: joint jogs since the reset moved them) and trusted again. False,
+        and nothing sent, outside debug mode."""
+        link, params = self._link, self.parameters
+        if link is None or params is None or self._mode is not Mode.DEBUG:
+            return False
+        for joint, angle in enumerate(params.power_on_angles, start=1):
+            link.send(protocol.set_value(f"J{joint}", params.degrees_to_pulses(joint, angle)), Origin.USER)
+        link.send(b"".join(protocol.query(name) for name in POSITION_QUERY_NAMES), Origin.USER)
+        self._emit_trust(self._trust.confirmed())
+        return True
 
     # --- jobs -----------------------------------------------------------------------------------
     def submit(self, kind: JobKind, work: Callable[[Job], object]) -> Job:

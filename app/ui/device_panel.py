@@ -15,6 +15,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from app.device.emergency_stop import EStopPart
 from app.device.events import JobFinished, SessionState, StateChanged
 from app.device.messages import Mode
 from app.ui.context import StudioContext
@@ -35,6 +36,7 @@ class DevicePanel(QWidget):
     state as last commanded (the controller does not report it)."""
 
     servo_changed = Signal(object)
+    estop_sent = Signal(str)  # what the emergency stop sent, worded for the status bar
 
     def __init__(self, context: StudioContext, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -96,6 +98,7 @@ class DevicePanel(QWidget):
         context.bridge.state_changed.connect(self._on_state)
         context.bridge.mode_changed.connect(self._on_mode)
         context.bridge.job_finished.connect(self._on_job_finished)
+        context.robot.changed.connect(self._refresh)  # the e-stop's tooltip follows the parameter file
         self._refresh()
 
     def _button(self, text: str, name: str, slot: Callable[[], None]) -> QPushButton:
@@ -147,16 +150,34 @@ class DevicePanel(QWidget):
         self._offer(self.clear_position, debug, self.tr("Set the position counters to zero (CLR=ST_PUL)"))
         params = self._context.robot.parameters
         how = (
-            self.tr("Soft reset (0x18): resets the controller in every mode")
+            self.tr(
+                "Sends the stop of the current mode (0 in debug, 0x30 in run and homing, both where the mode "
+                "is unknown), then idle (0x10), then soft reset (0x18), enabled in the parameter file"
+            )
             if params.soft_reset_enabled
-            else self.tr("Stop (0) and idle (0x10); soft reset is off in the parameter file")
+            else self.tr(
+                "Sends the stop of the current mode (0 in debug, 0x30 in run and homing, both where the mode "
+                "is unknown), then idle (0x10); soft reset (0x18) is off in the parameter file"
+            )
         )
         self._offer(self.estop, emergency_stop(s), self.tr("{how}. Key: Esc").format(how=how))
 
     # --- actions --------------------------------------------------------------------------------
     @Slot()
     def emergency_stop(self) -> None:
-        self._session.emergency_stop()
+        self.estop_sent.emit(self.describe_emergency_stop(self._session.emergency_stop()))
+
+    def describe_emergency_stop(self, parts: tuple[EStopPart, ...]) -> str:
+        if not parts:
+            return self.tr("Emergency stop: not connected, nothing was sent.")
+        names = {
+            EStopPart.STOP_BYTE: self.tr("0x30 (pause)"),
+            EStopPart.STOP_LINE: self.tr("0 (stop)"),
+            EStopPart.IDLE: self.tr("0x10 (idle)"),
+            EStopPart.SOFT_RESET: self.tr("0x18 (soft reset)"),
+        }
+        sent = ", ".join(names[part] for part in parts)
+        return self.tr("Emergency stop sent: {parts}.").format(parts=sent)
 
     @Slot(object)
     def _request_mode(self, mode: Mode) -> None:

@@ -19,6 +19,7 @@ from app.device.conventions import TEACH_DECIMALS
 from app.device.events import StateChanged
 from app.device.messages import Alarm, ErrorReply, Message, Mode
 from app.device.motion_guard import Refusal
+from app.device.position_trust import NOT_HOMED_REFUSAL, PositionTrust
 from app.device.positions import JointPositions
 from app.device.protocol import JogDirection
 from app.device.session import SessionOptions
@@ -169,6 +170,14 @@ class JogPanel(QWidget):
             self.pad.show_message(self.tr("A swing is running: press Stop first."), warning=True)
         return self._swinging
 
+    def _refuse_not_homed(self, key: JogKey) -> bool:
+        """Cartesian jogs move by our kinematics of the counters: after a soft reset these name the power-on
+        pose wherever the arm stands. Joint jogs stay: they are how the arm is brought to a known pose."""
+        refused = not isinstance(key.target, int) and self._session.position_trust is PositionTrust.NOT_HOMED
+        if refused:
+            self.pad.show_message(NOT_HOMED_REFUSAL.pick(message_language()), warning=True)
+        return refused
+
     # --- what we know of the arm ----------------------------------------------------------------
     def _degrees(self) -> tuple[float | None, ...]:
         return self._session.positions.degrees(self._context.robot.parameters)
@@ -197,7 +206,7 @@ class JogPanel(QWidget):
 
     # --- hold -----------------------------------------------------------------------------------
     def _start_hold(self, key: JogKey) -> bool:
-        if not self._jog_available() or self._refuse_while_swinging():
+        if not self._jog_available() or self._refuse_while_swinging() or self._refuse_not_homed(key):
             return False
         guard = self._context.robot.guard
         degrees = self._degrees()
@@ -262,7 +271,7 @@ class JogPanel(QWidget):
     # --- steps ----------------------------------------------------------------------------------
     @Slot(object)
     def _step(self, key: JogKey) -> None:
-        if not self._jog_available() or self._refuse_while_swinging():
+        if not self._jog_available() or self._refuse_while_swinging() or self._refuse_not_homed(key):
             return
         size = self.pad.step
         if isinstance(key.target, int):

@@ -89,6 +89,8 @@ class MainWindow(QMainWindow):
         self.position_panel.line_taught.connect(self._insert_taught_line)
         self.connection.disconnecting.connect(self.jog_panel.stop_all_motion)
         self.device_panel.servo_changed.connect(self._show_servo)
+        self.device_panel.estop_sent.connect(self._show_emergency_stop)
+        self._estop_text = ""
         context.robot.changed.connect(self._show_safety)
         self._failure_shown: tuple[JobKind, str] | None = None  # the job failure the status bar shows
         context.bridge.job_finished.connect(self._on_job_finished)
@@ -202,14 +204,22 @@ class MainWindow(QMainWindow):
         if not event.ok:
             text = self.tr("{job} failed: {error}")
             error = event.error.pick(message_language())
-            # Shown for a while, then gone: a stale failure must not look like the present state.
             message = text.format(job=self._job_name(event.kind), error=error)
+            # An emergency stop cancels the jobs under way: their failures must not hide what it sent.
+            if self._estop_text and self.statusBar().currentMessage().startswith(self._estop_text):
+                message = f"{self._estop_text} {message}"
+            # Shown for a while, then gone: a stale failure must not look like the present state.
             self.statusBar().showMessage(message, 15_000)
             self._failure_shown = (event.kind, message)
         elif self._failure_shown == (event.kind, self.statusBar().currentMessage()):
             # A failure still shown is over once a job of its kind succeeds: it must not stand beside a
             # panel's "confirmed" as if it were the present state.
             self.statusBar().clearMessage()
+
+    @Slot(str)
+    def _show_emergency_stop(self, text: str) -> None:
+        self._estop_text = text
+        self.statusBar().showMessage(text, 30_000)
 
     def _job_name(self, kind: JobKind) -> str:
         return {

@@ -17,6 +17,7 @@ from PySide6.QtWidgets import (
     QGroupBox,
     QHBoxLayout,
     QLabel,
+    QMessageBox,
     QPushButton,
     QToolButton,
     QVBoxLayout,
@@ -24,6 +25,7 @@ from PySide6.QtWidgets import (
 )
 
 from app.device.messages import Message, TeachForm, TeachPosition
+from app.device.position_trust import PositionTrust
 from app.device.positions import POSITION_QUERY_NAMES, JointPositions
 from app.ui.context import StudioContext
 from app.ui.teach_action import TeachAction
@@ -32,6 +34,7 @@ MODEL_TOLERANCE_MM = 0.5
 REDRAW_MS = 50  # the readout is redrawn at most 20 times a second
 _CARTESIAN = ("X", "Y", "Z", "A", "B", "C")
 _NONE = "—"
+_AMBER = "#b26a00"
 
 
 class PositionPanel(QWidget):
@@ -64,6 +67,17 @@ class PositionPanel(QWidget):
                 label.setMinimumWidth(90)
                 grid.addWidget(label, j, column)
                 store.append(label)
+        # In the header row's empty corner, so that it makes the panel no taller.
+        self.not_homed = QLabel(self.tr("Not homed"), joints)
+        self.not_homed.setObjectName("not_homed")
+        self.not_homed.setStyleSheet(f"color: {_AMBER}; font-weight: bold;")
+        self.not_homed.setToolTip(
+            self.tr(
+                "The controller was soft-reset (0x18): its counters restarted at the power-on angles "
+                "wherever the arm stood. Run homing, or confirm that the arm stands at its power-on pose."
+            )
+        )
+        grid.addWidget(self.not_homed, 0, 0)
         tcp = QGroupBox(self.tr("Tool centre point (forward kinematics)"), self)
         tcp_grid = QGridLayout(tcp)
         self.cartesian: dict[str, QLabel] = {}
@@ -83,6 +97,9 @@ class PositionPanel(QWidget):
         self.read_button.setObjectName("read_positions")
         self.read_button.setToolTip(self.tr("Asks the controller for J1…J6 (P=J1 … P=J6)"))
         self.read_button.clicked.connect(self.read_positions)
+        self.power_on_pose = QPushButton(self.tr("Arm is at its power-on pose…"), self)
+        self.power_on_pose.setObjectName("power_on_pose")
+        self.power_on_pose.clicked.connect(self._confirm_power_on_pose)
 
         self.teach = TeachAction(context, self)
         self.addAction(self.teach.action)  # the shortcut works while the panel's window is active
@@ -103,6 +120,7 @@ class PositionPanel(QWidget):
         self.teach.line_taught.connect(self._on_taught)
         self.teach.failed.connect(self._on_teach_failed)
         self.teach.action.enabledChanged.connect(self.read_button.setEnabled)  # same rule as teach
+        self.teach.action.enabledChanged.connect(self._show_trust)  # `P J#=` needs debug mode too
         teach_row = QHBoxLayout()
         teach_row.addWidget(self.teach_button)
         teach_row.addWidget(self.teach_form, 1)
@@ -111,15 +129,20 @@ class PositionPanel(QWidget):
         layout.addWidget(joints)
         layout.addWidget(tcp)
         layout.addWidget(self.model_check)
-        layout.addWidget(self.read_button)
+        read_row = QHBoxLayout()
+        read_row.addWidget(self.read_button)
+        read_row.addWidget(self.power_on_pose)
+        layout.addLayout(read_row)
         layout.addLayout(teach_row)
         layout.addWidget(self.teach_message)
         layout.addStretch(1)
 
         context.bridge.positions_changed.connect(self.show_positions)
         context.bridge.message_received.connect(self._on_message)
+        context.bridge.position_trust_changed.connect(self._show_trust)
         context.robot.changed.connect(self._refresh)
         self.read_button.setEnabled(self.teach.available)
+        self._show_trust()
         self._refresh()
 
     @property
@@ -155,6 +178,43 @@ class PositionPanel(QWidget):
         if self.teach.available:
             for name in POSITION_QUERY_NAMES:
                 self._context.session.query(name)
+
+    # --- not homed ------------------------------------------------------------------------------
+    @Slot(object)
+    def _show_trust(self, _changed: object = None) -> None:
+        not_homed = self._context.session.position_trust is PositionTrust.NOT_HOMED
+        self.not_homed.setVisible(not_homed)
+        self.power_on_pose.setVisible(not_homed)
+        self.power_on_pose.setEnabled(self.teach.available)
+        self.power_on_pose.setToolTip(
+            self.tr("Sets the joint counters to the power-on angles (P J1=… P J6=…) and trusts them again")
+            if self.teach.available
+            else self.tr("Only in debug mode: switch to Debug first.")
+        )
+        for label in self.degrees:
+            label.setStyleSheet(f"color: {_AMBER};" if not_homed else "")
+
+    def confirm_power_on_pose(self) -> bool:
+        """Asks the technician; tests replace it on the instance."""
+        params = self._context.robot.parameters
+        pose = ", ".join(f"J{j} {angle:g}°" for j, angle in enumerate(params.power_on_angles, start=1))
+        answer = QMessageBox.question(
+            self,
+            self.tr("Arm at its power-on pose"),
+            self.tr(
+                "Does the arm stand exactly at its power-on pose ({pose})? The joint counters are then set "
+                "to these angles, and Cartesian jogs and teaching are allowed again. If unsure, run homing "
+                "instead."
+            ).format(pose=pose),
+            QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No,
+            QMessageBox.StandardButton.No,
+        )
+        return answer == QMessageBox.StandardButton.Yes
+
+    @Slot()
+    def _confirm_power_on_pose(self) -> None:
+        if self.teach.available and self.confirm_power_on_pose():
+            self._context.session.confirm_power_on_pose()
 
     # --- the controller's own Cartesian position ------------------------------------------------
     @Slot(object)

@@ -11,6 +11,7 @@ from app.device.events import (
     MessageReceived,
     ModeChanged,
     PositionChanged,
+    PositionTrustChanged,
     SessionEvent,
     StateChanged,
     TrafficPassed,
@@ -25,6 +26,7 @@ class SessionBridge(QObject):
     health_changed = Signal(int, int)  # answered, missed in a row
     message_received = Signal(object)  # a decoded Message
     positions_changed = Signal(object)  # JointPositions
+    position_trust_changed = Signal(object)  # PositionTrust
     traffic = Signal(object)  # Traffic
     job_progress = Signal(object)  # JobProgress
     job_finished = Signal(object)  # JobFinished
@@ -53,6 +55,8 @@ class SessionBridge(QObject):
                 self.message_received.emit(message)
             case PositionChanged(positions=positions):
                 self.positions_changed.emit(positions)
+            case PositionTrustChanged(trust=trust):
+                self.position_trust_changed.emit(trust)
             case TrafficPassed(traffic=traffic):
                 self.traffic.emit(traffic)
             case JobProgress():

@@ -10,6 +10,7 @@ from app.device.conventions import format_teach_cartesian, format_teach_joint
 from app.device.events import JobFinished, StateChanged
 from app.device.jobs import Job
 from app.device.messages import Mode, TeachForm, TeachPosition
+from app.device.position_trust import NOT_HOMED_REFUSAL, PositionTrust
 from app.robot.kinematics.base import Pose
 from app.ui import settings as keys
 from app.ui.context import StudioContext
@@ -57,9 +58,14 @@ class TeachAction(QObject):
 
     @Slot()
     def teach(self) -> None:
-        if self.available:
-            job = self._context.session.teach()
-            self._jobs[job.id] = job
+        if not self.available:
+            return
+        if self._context.session.position_trust is PositionTrust.NOT_HOMED:
+            # The counters restarted at the power-on angles: a taught point would be somewhere else.
+            self.failed.emit(NOT_HOMED_REFUSAL.pick(message_language()))
+            return
+        job = self._context.session.teach()
+        self._jobs[job.id] = job
 
     def program_line(self, position: TeachPosition) -> str | None:
         """The teach output in the chosen form; our kinematics convert where the controller's GCM gave the

@@ -8,6 +8,7 @@ import pytest
 from session_harness import SimSession, connected_session, wait_until
 
 from app.device import protocol
+from app.device.emergency_stop import EStopPart
 from app.device.events import HealthChanged, JobFinished, SessionState, StateChanged
 from app.device.file_transfer import read_back, upload
 from app.device.jobs import JobCancelled, JobFailed
@@ -169,10 +170,13 @@ def test_emergency_stop_goes_ahead_of_a_queued_upload(tmp_path) -> None:
         session.jog(1, JogDirection.PLUS)
         upload(session, Slot.run(9), "big", "G06 T=1 // " + "z" * 30_000 + "\n")
         assert wait_until(lambda: b"WR=T_9" in events.sent())
-        session.emergency_stop()
+        # In file mode nothing moves and a `0` would be read as body text: 0x18 (it alone cuts into the
+        # body being written; the vendor's file has `_flagSoftRst=1`), then 0x10.
+        assert session.emergency_stop() == (EStopPart.SOFT_RESET, EStopPart.IDLE)
         assert wait_until(lambda: b"\x18" in events.sent())
         sent = events.sent()
         assert sent.index(b"\x18") < sent.index(b"WR=T_9") + 30_000  # long before the body's end
+        assert wait_until(lambda: b"\x10" in events.sent()[sent.index(b"\x18") :], timeout=10)
     finally:
         session.close()
 

@@ -1,0 +1,81 @@
+"""The emergency stop in the window: the status bar says what was sent, the button's tooltip how it stops."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import pytest
+from PySide6.QtCore import QCoreApplication
+from studio_fixtures import close_window, open_window
+
+from app.device.events import JobKind
+from app.device.link import Direction, Origin
+from app.device.messages import Mode
+from app.device.ports import PortInfo
+from app.robot.params.model import RobotParameters
+from app.ui.main_window import MainWindow
+
+
+@pytest.fixture
+def window(qtbot, tmp_path) -> Iterator[MainWindow]:
+    win = open_window(qtbot, tmp_path)
+    yield win
+    close_window(win)
+
+
+@pytest.fixture
+def traffic(window: MainWindow) -> list[bytes]:
+    out: list[bytes] = []
+    window.context.bridge.traffic.connect(
+        lambda t: out.append(t.data) if t.direction is Direction.OUT and t.origin is not Origin.POLL else None
+    )
+    return out
+
+
+def _connect(qtbot, window: MainWindow, tmp_path) -> None:
+    port = PortInfo(f"sim://?state={tmp_path / 'sim'}&clock=manual", "Simulated controller")
+    window.connection.connect_port(port, "gbk")
+    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.IDLE).isChecked(), timeout=5000)
+    # Jobs run one after another: past this one, those the window starts on connect are over.
+    window.context.session.submit(JobKind.QUERY, lambda job: None).result(30)
+    QCoreApplication.processEvents()  # what they posted to the bridge meanwhile
+    qtbot.waitUntil(lambda: window.context.session.mode is Mode.IDLE, timeout=5000)
+
+
+def test_the_status_bar_names_the_bytes_sent_in_debug_mode(qtbot, window, tmp_path, traffic) -> None:
+    _connect(qtbot, window, tmp_path)
+    assert window.context.session.set_mode(Mode.DEBUG).result(5) is Mode.DEBUG
+    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.DEBUG).isChecked(), timeout=5000)
+    before = len(traffic)
+    window.device_panel.estop.click()
+    assert window.statusBar().currentMessage() == (
+        "Emergency stop sent: 0 (stop), 0x10 (idle), 0x18 (soft reset)."
+    )
+    qtbot.waitUntil(lambda: b"\x18" in traffic[before:], timeout=3000)
+    reset = traffic.index(b"\x18", before)
+    assert traffic[reset - 2 : reset + 1] == [b"0\r\n", b"\x10", b"\x18"]  # the debug stop, idle, soft reset
+
+
+def test_cancelled_jobs_do_not_hide_what_the_emergency_stop_sent(qtbot, window: MainWindow, tmp_path) -> None:
+    _connect(qtbot, window, tmp_path)
+    session = window.context.session
+    session.query("VE", timeout=30.0)  # lines in idle mode are ignored: it waits for a reply that never comes
+    window.estop_action.trigger()
+    shown = window.statusBar().currentMessage()
+    assert shown.startswith("Emergency stop sent: ")
+    qtbot.waitUntil(lambda: "cancelled" in window.statusBar().currentMessage(), timeout=5000)
+    assert window.statusBar().currentMessage().startswith(shown)
+
+
+def test_escape_while_not_connected_says_nothing_was_sent(qtbot, window: MainWindow) -> None:
+    window.estop_action.trigger()
+    assert window.statusBar().currentMessage() == "Emergency stop: not connected, nothing was sent."
+
+
+def test_the_tooltip_says_how_the_stop_works_with_this_parameter_file(qtbot, window, tmp_path) -> None:
+    _connect(qtbot, window, tmp_path)
+    tip = window.device_panel.estop.toolTip()
+    assert "0 in debug, 0x30 in run and homing" in tip and "then soft reset (0x18)" in tip
+    robot = window.context.robot
+    robot.set_parameters(RobotParameters.from_values({"_flagSoftRst": "0"}, base=robot.parameters))
+    assert "soft reset (0x18) is off in the parameter file" in window.device_panel.estop.toolTip()
