@@ -97,11 +97,18 @@ def test_file_mode_suspends_polling(qtbot, window: MainWindow, tmp_path, traffic
 
 def test_escape_sends_the_emergency_stop_from_anywhere(qtbot, window: MainWindow, tmp_path, traffic) -> None:
     _connect_sim(qtbot, window, tmp_path)
+    # Jobs run one after another: past this one, those started on connect (file mode) are over: idle.
+    window.context.session.submit(JobKind.QUERY, lambda job: None).result(30)
+    qtbot.waitUntil(lambda: window.context.session.mode is Mode.IDLE, timeout=5000)
     window.activateWindow()
     qtbot.waitUntil(window.isActiveWindow, timeout=3000)
     window.program_text.setFocus()
     QTest.keyClick(window.program_text, Qt.Key.Key_Escape)
     qtbot.waitUntil(lambda: b"\x18" in traffic, timeout=3000)  # the vendor's file has _flagSoftRst=1
+    # 0x18 only after the stop and 0x10: alone it stops nothing where o14 has no relay to NRST.
+    stop = [d for d in traffic if d != b"\x05"]
+    assert stop[stop.index(b"\x18") - 3 : stop.index(b"\x18") + 1] == [b"0", b"0\r\n", b"\x10", b"\x18"]
+    assert window.statusBar().currentMessage().startswith("Emergency stop sent: 0x30 (pause), 0 (stop)")
 
 
 def test_a_pulled_port_disables_controls_and_reconnects(qtbot, window: MainWindow, tmp_path) -> None:
