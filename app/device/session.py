@@ -434,7 +434,7 @@ class Session:
             return False
         for joint, angle in enumerate(params.power_on_angles, start=1):
             link.send(protocol.set_value(f"J{joint}", params.degrees_to_pulses(joint, angle)), Origin.USER)
-        link.send(b"".join(protocol.query(name) for name in POSITION_QUERY_NAMES), Origin.USER)
+        self.send(b"".join(protocol.query(name) for name in POSITION_QUERY_NAMES))  # counted: replies.py
         self._emit_trust(self._trust.confirmed())
         return True
 
