@@ -54,6 +54,8 @@ CARTESIAN_JOG_DEG_S = 45.0  # at VP 100 %
 # --- files --------------------------------------------------------------------------------------
 FILE_TIMEOUT_S = 2.0  # a header or body that stops arriving this long is dropped with ERR timeout
 RUN_SLOTS = range(0, 121)  # T_0 … T_120
+PARAMETER_READ_MAX_BYTES = 16_384  # asked of `WR=P,n`: the controller sends min(n, stored length)
+FIRMWARE_TIMEOUT_S = 1.0  # `G09 COPYRIGHT` is answered by one text line, or the firmware is unknown
 
 
 _LENGTH_NAME = re.compile(r"[HD][0-9]")  # H0 D1 H2 D3 H4 H5 D6: mm, three decimals

@@ -51,6 +51,8 @@ class JobKind(Enum):
     READ_BACK = "read back"
     QUERY = "query"
     TEACH = "teach"
+    READ_PARAMETERS = "read parameters"
+    FIRMWARE = "firmware"
 
 
 @dataclass(frozen=True, slots=True)

@@ -90,15 +90,17 @@ def upload(
 def read_back(session: Session, slot: Slot, n: int, *, leave_file_mode: bool = True) -> Job:
     """Read up to `n` bytes of a slot's stored body; the job's result is the bytes."""
 
-    def work(job: Job) -> bytes:
-        change_mode(session, job, Mode.FILE)
-        try:
-            return _read(session, job, slot, n)
-        finally:
-            if leave_file_mode:
-                _leave_file_mode(session)
+    return session.submit(JobKind.READ_BACK, lambda job: read_slot(session, job, slot, n, leave_file_mode))
 
-    return session.submit(JobKind.READ_BACK, work)
+
+def read_slot(session: Session, job: Job, slot: Slot, n: int, leave_file_mode: bool = True) -> bytes:
+    """Inside a job: file mode, up to `n` bytes of `slot`, then idle again (unless told otherwise)."""
+    change_mode(session, job, Mode.FILE)
+    try:
+        return _read(session, job, slot, n)
+    finally:
+        if leave_file_mode:
+            _leave_file_mode(session)
 
 
 def _is_file_reply(message: Message) -> bool:

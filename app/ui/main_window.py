@@ -24,9 +24,11 @@ from app.ui.connection_controller import ConnectionController
 from app.ui.connection_status import ConnectionStatus
 from app.ui.console_panel import ConsolePanel
 from app.ui.context import StudioContext
+from app.ui.controller_parameters import ControllerParameterReader
 from app.ui.device_panel import DevicePanel
 from app.ui.jog_panel import JogPanel
 from app.ui.language import message_language
+from app.ui.parameter_source_label import ParameterSourceLabel
 from app.ui.position_panel import PositionPanel
 from app.ui.safety_panel import SafetyPanel
 from app.ui.speed_panel import SpeedPanel
@@ -80,7 +82,10 @@ class MainWindow(QMainWindow):
         self._servo.setObjectName("servo_state")
         self._safety = QLabel(self)
         self._safety.setObjectName("safety_summary")
+        self.parameter_reader = ControllerParameterReader(context, self)
+        self.parameter_source = ParameterSourceLabel(context.robot, self.parameter_reader, self)
         self.statusBar().addPermanentWidget(self.status)
+        self.statusBar().addPermanentWidget(self.parameter_source)
         self.statusBar().addPermanentWidget(self._servo)
         self.statusBar().addPermanentWidget(self._safety)
 
@@ -138,6 +143,7 @@ class MainWindow(QMainWindow):
     def _build_menus(self) -> None:
         bar = self.menuBar()
         file_menu = bar.addMenu(self.tr("&File"))
+        file_menu.addAction(self._action(self.tr("Use a &parameter file…"), self.parameter_reader.open_file))
         file_menu.addAction(self._action(self.tr("&Quit"), self.close, QKeySequence.StandardKey.Quit))
 
         connection = bar.addMenu(self.tr("&Connection"))
@@ -161,6 +167,10 @@ class MainWindow(QMainWindow):
                                   f"Ctrl+{index}")  # fmt: skip
             controller.addAction(action)
         controller.addAction(self.position_panel.teach_action)
+        self.read_parameters_action = self._action(
+            self.tr("&Read the controller's parameters"), self.parameter_reader.read
+        )
+        controller.addAction(self.read_parameters_action)
         controller.addSeparator()
         controller.addAction(self._action(self.tr("&Pause"), self.device_panel.pause.click, "F7"))
         controller.addAction(self._action(self.tr("C&ontinue"), self.device_panel.resume.click, "F8"))
@@ -180,12 +190,12 @@ class MainWindow(QMainWindow):
 
     @Slot()
     def show_about(self) -> None:
+        firmware = self.parameter_reader.firmware or self.tr("not known (not connected, or not answered)")
+        text = self.tr("RobotAnno Studio {version}\nKinematics: {backend}\nController firmware: {firmware}")
         QMessageBox.about(
             self,
             self.tr("About RobotAnno Studio"),
-            self.tr("RobotAnno Studio {version}\nKinematics: {backend}").format(
-                version=__version__, backend=self._context.robot.kinematics.name
-            ),
+            text.format(version=__version__, backend=self._context.robot.kinematics.name, firmware=firmware),
         )
 
     # --- status bar -----------------------------------------------------------------------------
@@ -230,6 +240,8 @@ class MainWindow(QMainWindow):
             JobKind.READ_BACK: self.tr("The read-back"),
             JobKind.QUERY: self.tr("The query"),
             JobKind.TEACH: self.tr("Teaching"),
+            JobKind.READ_PARAMETERS: self.tr("Reading the controller's parameter file"),
+            JobKind.FIRMWARE: self.tr("Asking the firmware version"),
         }[kind]
 
     @Slot(str)

@@ -2,40 +2,28 @@
 
 from __future__ import annotations
 
-from concurrent.futures import Future, ThreadPoolExecutor
-
-from PySide6.QtCore import QObject, QTimer, Signal, Slot
+from PySide6.QtCore import QObject, Signal, Slot
 
 from app.device.ports import PortInfo, list_serial_ports
+from app.ui.background import BackgroundCall, Outcome
 
 
 class PortScanner(QObject):
-    """Lists serial ports on a worker thread (it can take a while on Windows); `found` fires on the GUI
-    thread. The thread only fills a future, which a timer of this object collects: nothing is emitted from
-    the thread, so closing the window while a scan runs is harmless."""
+    """Lists serial ports on a worker thread; `found` fires on the GUI thread."""
 
     found = Signal(list)  # list[PortInfo]
 
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
-        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="port-scan")
-        self._pending: Future[list[PortInfo]] | None = None
-        self._timer = QTimer(self)
-        self._timer.setInterval(50)
-        self._timer.timeout.connect(self._collect)
+        self._call = BackgroundCall("port-scan", self)
+        self._call.finished.connect(self._on_finished)
 
     def scan(self) -> None:
-        if self._pending is None:
-            self._pending = self._pool.submit(_list_ports)
-            self._timer.start()
+        self._call.start(_list_ports)
 
-    @Slot()
-    def _collect(self) -> None:
-        if self._pending is None or not self._pending.done():
-            return
-        ports, self._pending = self._pending.result(), None
-        self._timer.stop()
-        self.found.emit(ports)
+    @Slot(object)
+    def _on_finished(self, outcome: Outcome) -> None:
+        self.found.emit(outcome.value if outcome.error is None else [])
 
 
 def _list_ports() -> list[PortInfo]:

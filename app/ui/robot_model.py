@@ -1,6 +1,11 @@
-"""The parameter file in use, with the kinematics and the motion guard built from it, for every panel."""
+"""The parameter file in use, where it came from, with the kinematics and the motion guard built from it,
+for every panel."""
 
 from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum, auto
+from pathlib import Path
 
 from PySide6.QtCore import QObject, Signal
 
@@ -9,20 +14,47 @@ from app.robot.kinematics import Kinematics, make_kinematics
 from app.robot.params.model import RobotParameters
 
 
+class ParameterOrigin(Enum):
+    CONTROLLER = auto()  # read back from the connected controller
+    FILE = auto()  # a Parameter.ini the technician opened
+    EXAMPLE = auto()  # the vendor's example shipped with the application: not this controller's
+
+
+@dataclass(frozen=True, slots=True)
+class ParameterSource:
+    origin: ParameterOrigin
+    path: Path | None = None  # FILE
+    read_at: float | None = None  # CONTROLLER: seconds since the epoch
+
+    @classmethod
+    def example(cls) -> ParameterSource:
+        return cls(ParameterOrigin.EXAMPLE)
+
+
 class RobotModel(QObject):
     """Replace the parameters with `set_parameters`; `changed` tells every panel to re-read them."""
 
     changed = Signal()
 
-    def __init__(self, params: RobotParameters, parent: QObject | None = None) -> None:
+    def __init__(
+        self,
+        params: RobotParameters,
+        parent: QObject | None = None,
+        source: ParameterSource | None = None,
+    ) -> None:
         super().__init__(parent)
         self._params = params
+        self._source = source or ParameterSource.example()
         self._kinematics = make_kinematics(params)
         self._guard = MotionGuard(params)
 
     @property
     def parameters(self) -> RobotParameters:
         return self._params
+
+    @property
+    def source(self) -> ParameterSource:
+        return self._source
 
     @property
     def kinematics(self) -> Kinematics:
@@ -32,8 +64,11 @@ class RobotModel(QObject):
     def guard(self) -> MotionGuard:
         return self._guard
 
-    def set_parameters(self, params: RobotParameters) -> None:
+    def set_parameters(self, params: RobotParameters, source: ParameterSource | None = None) -> None:
+        """`source` None keeps the one named now (a change made in place)."""
         self._params = params
+        if source is not None:
+            self._source = source
         self._kinematics = make_kinematics(params)
         self._guard = self._guard.with_parameters(params)
         self.changed.emit()

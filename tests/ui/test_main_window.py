@@ -8,7 +8,7 @@ from collections.abc import Iterator
 import pytest
 from PySide6.QtCore import Qt
 from PySide6.QtTest import QTest
-from studio_fixtures import close_window, open_window
+from studio_fixtures import close_window, connect_sim, open_window
 
 from app.device.events import JobKind, SessionState
 from app.device.link import Direction
@@ -27,9 +27,7 @@ def window(qtbot, tmp_path) -> Iterator[MainWindow]:
 
 
 def _connect_sim(qtbot, win: MainWindow, tmp_path, options: str = "&clock=manual") -> None:
-    port = PortInfo(f"sim://?state={tmp_path / 'sim'}{options}", "Simulated controller")
-    win.connection.connect_port(port, "gbk")
-    qtbot.waitUntil(lambda: win.mode_buttons.button(Mode.IDLE).isChecked(), timeout=5000)
+    connect_sim(qtbot, win, tmp_path, options)  # past the parameter read-back on connect
 
 
 @pytest.fixture
@@ -125,6 +123,8 @@ def test_a_pulled_port_disables_controls_and_reconnects(qtbot, window: MainWindo
     assert window.context.session.state is SessionState.LOST
     port.cable.replug()
     qtbot.waitUntil(lambda: window.status.state.text() == "Connected", timeout=8000)
+    # A reconnected controller may be another one: its parameter file is read again.
+    qtbot.waitUntil(lambda: not window.parameter_reader.reading, timeout=10_000)
     qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.IDLE).isChecked(), timeout=5000)
     assert not window.connection.banner.isVisible()
 

@@ -1,0 +1,102 @@
+"""The connected controller's own parameter file, read back on connect, and its firmware line.
+
+Everything the application computes for the arm (degrees from pulses, the host's soft-limit guard,
+kinematics, the emergency stop's choice) must come from the controller's own Parameter.ini, never from
+the vendor's example without saying so. These jobs fetch it: file mode, `WR=P,n`, idle again, then the
+lossless document and its checks; and `G09 COPYRIGHT`, asked in debug mode (lines are ignored in idle).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from app.device import conventions, protocol
+from app.device.events import JobKind
+from app.device.file_transfer import read_slot
+from app.device.jobs import Job, JobFailed
+from app.device.link import Origin
+from app.device.messages import Message, Mode, Unknown
+from app.device.protocol import Slot
+from app.findings import Text
+from app.robot.params.document import ParamDocument
+from app.robot.params.model import RobotParameters
+from app.robot.params.usable import UnusableParameters, usable_parameters
+
+if TYPE_CHECKING:
+    from app.device.session import Session
+
+@dataclass(frozen=True, slots=True)
+class ControllerParameters:
+    """The parameter file as the controller holds it: the document, its typed values, when it was read
+    (seconds since the epoch)."""
+
+    document: ParamDocument
+    parameters: RobotParameters
+    read_at: float
+
+
+def read_parameters(session: Session) -> Job:
+    """Read the controller's parameter file; the job's result is ControllerParameters. Fails, saying why,
+    where the controller is not idle (reading needs file mode, and leaving run or homing mode would stop
+    a program), gives nothing, or holds a file with errors."""
+    return session.submit(JobKind.READ_PARAMETERS, lambda job: _read_parameters(session, job))
+
+
+def _read_parameters(session: Session, job: Job) -> ControllerParameters:
+    mode = session.ask_mode(job)
+    if mode is None:
+        raise JobFailed(
+            Text(
+                "the controller does not answer 0x05, so its parameter file cannot be read",
+                "控制器不应答 0x05，无法读取其参数文件",
+            )
+        )
+    if mode is not Mode.IDLE:
+        name = mode.name.lower()
+        raise JobFailed(
+            Text(
+                f"the controller is in {name} mode: its parameter file is read only while it is idle "
+                "(bring it to idle, then retry)",
+                f"控制器处于 {mode.name} 模式：只有在空闲模式下才能读取参数文件（请先切换到空闲模式再重试）",
+            )
+        )
+    body = read_slot(session, job, Slot.parameters(), conventions.PARAMETER_READ_MAX_BYTES)
+    if not body.strip():
+        raise JobFailed(
+            Text(
+                "the controller sent no parameter file (WR=P was answered with nothing)",
+                "控制器没有发送参数文件（WR=P 没有应答）",
+            )
+        )
+    document = ParamDocument.from_bytes(body, session.encoding)
+    try:
+        parameters = usable_parameters(document)
+    except UnusableParameters as exc:
+        raise JobFailed(
+            Text(f"the controller's parameter file has {exc.text.en}", f"控制器的参数文件有 {exc.text.zh}")
+        ) from exc
+    return ControllerParameters(document, parameters, time.time())
+
+
+def read_firmware(session: Session) -> Job:
+    """`G09 COPYRIGHT`, in debug mode only (it is a program line: idle mode ignores lines, and a mode change
+    just to ask it would disturb the panels that follow the mode); the job's result is the line the
+    controller answered, or None where it is in another mode or answered nothing in time."""
+    return session.submit(JobKind.FIRMWARE, lambda job: _read_firmware(session, job))
+
+
+def _read_firmware(session: Session, job: Job) -> str | None:
+    if session.mode is not Mode.DEBUG:
+        return None
+    link = session.require_link()
+    mark = session.log.mark()
+    link.send(protocol.copyright(), Origin.SYSTEM)
+    reply = session.wait_for(job, _is_firmware_line, mark, conventions.FIRMWARE_TIMEOUT_S)
+    return reply.text.strip() if isinstance(reply, Unknown) else None
+
+
+def _is_firmware_line(message: Message) -> bool:
+    # [convention] the answer is one text line of no other kind (`ROBOTANNO 180521`).
+    return isinstance(message, Unknown) and bool(message.text.strip())
