@@ -171,6 +171,45 @@
     </message>
 </context>
 <context>
+    <name>ControllerParameterReader</name>
+    <message>
+        <source>Parameters not read</source>
+        <translation>未读取参数</translation>
+    </message>
+    <message>
+        <source>No usable parameter file: {reason}</source>
+        <translation>没有可用的参数文件：{reason}</translation>
+    </message>
+    <message>
+        <source>Degrees, soft limits, kinematics and the emergency stop are computed from the parameter file. Retry, open this controller&apos;s Parameter.ini from disk, or go on with the vendor&apos;s example (not this controller&apos;s values).</source>
+        <translation>角度、软限位、运动学和急停都依据参数文件计算。请重试，或从磁盘打开本控制器的 Parameter.ini，或继续使用厂家示例（不是本控制器的数值）。</translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation>重试</translation>
+    </message>
+    <message>
+        <source>Open a file…</source>
+        <translation>打开文件…</translation>
+    </message>
+    <message>
+        <source>Use the vendor&apos;s example</source>
+        <translation>使用厂家示例</translation>
+    </message>
+    <message>
+        <source>Open a parameter file</source>
+        <translation>打开参数文件</translation>
+    </message>
+    <message>
+        <source>Parameter files (*.ini *.INI);;All files (*)</source>
+        <translation>参数文件 (*.ini *.INI);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>{file}: {detail}</source>
+        <translation>{file}：{detail}</translation>
+    </message>
+</context>
+<context>
     <name>DevicePanel</name>
     <message>
         <source>Mode</source>
@@ -289,16 +328,40 @@
         <translation>控制卡位置清零（CLR=ST_PUL）</translation>
     </message>
     <message>
-        <source>Soft reset (0x18): resets the controller in every mode</source>
-        <translation>软复位（0x18）：任何模式下都可重启控制器</translation>
+        <source>Sends the stop of the current mode (0 in debug, 0x30 in run and homing, both where the mode is unknown), then idle (0x10), then soft reset (0x18), enabled in the parameter file</source>
+        <translation>发送当前模式的停止（调试模式为 0，运行和回零模式为 0x30，模式未知时两者都发），然后空闲（0x10），再发软复位（0x18，参数文件中已启用）</translation>
     </message>
     <message>
-        <source>Stop (0) and idle (0x10); soft reset is off in the parameter file</source>
-        <translation>停止（0）并进入空闲（0x10）；参数文件中软复位未开启</translation>
+        <source>Sends the stop of the current mode (0 in debug, 0x30 in run and homing, both where the mode is unknown), then idle (0x10); soft reset (0x18) is off in the parameter file</source>
+        <translation>发送当前模式的停止（调试模式为 0，运行和回零模式为 0x30，模式未知时两者都发），然后空闲（0x10）；参数文件中软复位（0x18）已关闭</translation>
     </message>
     <message>
         <source>{how}. Key: Esc</source>
         <translation>{how}。按键：Esc</translation>
+    </message>
+    <message>
+        <source>Emergency stop: not connected, nothing was sent.</source>
+        <translation>急停：未连接，未发送任何内容。</translation>
+    </message>
+    <message>
+        <source>0x30 (pause)</source>
+        <translation>0x30（暂停）</translation>
+    </message>
+    <message>
+        <source>0 (stop)</source>
+        <translation>0（停止）</translation>
+    </message>
+    <message>
+        <source>0x10 (idle)</source>
+        <translation>0x10（空闲）</translation>
+    </message>
+    <message>
+        <source>0x18 (soft reset)</source>
+        <translation>0x18（软复位）</translation>
+    </message>
+    <message>
+        <source>Emergency stop sent: {parts}.</source>
+        <translation>已发送急停：{parts}。</translation>
     </message>
     <message>
         <source>Clear position</source>
@@ -396,8 +459,8 @@
         <translation>工具角度 {axis} 改变 {sign}{step}°</translation>
     </message>
     <message>
-        <source>Step: {what}. The target is computed from the current joints by forward kinematics, solved back to joints seeded at the current ones, refused when out of reach, and sent as an absolute G00 joint move</source>
-        <translation>步进：{what}。目标由当前关节角经正运动学算出，再以当前关节角为初值逆解为关节角，超出可达范围时拒绝，并以绝对 G00 关节运动发送</translation>
+        <source>Step: {what} on a straight line (a G21 move to the target pose). The line is checked first, every millimetre or degree, and refused where it leaves the arm&apos;s reach, passes a joint limit or needs another posture of the arm</source>
+        <translation>步进：{what}，走直线（G21 运动到目标位姿）。先按每毫米或每度检查整条直线，超出机械臂可达范围、越过关节限位或需要改变机械臂姿态时拒绝执行</translation>
     </message>
     <message>
         <source>Jogging works in debug mode only. Switch the controller to debug mode to jog.</source>
@@ -475,16 +538,28 @@
         <translation>已发送 J{joint} {sign}{step} ° 步进。</translation>
     </message>
     <message>
-        <source>{line} step refused: the target lies out of the arm&apos;s reach.</source>
-        <translation>{line} 步进被拒绝：目标超出机械臂的可达范围。</translation>
+        <source>{line} {step} {unit} step sent (a straight G21 line).</source>
+        <translation>已发送 {line} {step} {unit} 步进（G21 直线）。</translation>
     </message>
     <message>
-        <source>{line} step refused: it would turn a joint by more than {limit:g}° (another posture of the arm).</source>
-        <translation>{line} 步进被拒绝：某个关节需要转动超过 {limit:g}°（机械臂将换成另一种姿态）。</translation>
+        <source>{along} {unit} into the line, at X {x} Y {y} Z {z} mm</source>
+        <translation>在直线的 {along} {unit} 处（X {x} Y {y} Z {z} mm）</translation>
     </message>
     <message>
-        <source>{line} {step} {unit} step sent.</source>
-        <translation>已发送 {line} {step} {unit} 步进。</translation>
+        <source>{line} step refused: {where}, J{joint} would pass its positive limit {limit}°.</source>
+        <translation>{line} 步进被拒绝：{where}，J{joint} 将超出正限位 {limit}°。</translation>
+    </message>
+    <message>
+        <source>{line} step refused: {where}, J{joint} would pass its negative limit {limit}°.</source>
+        <translation>{line} 步进被拒绝：{where}，J{joint} 将超出负限位 {limit}°。</translation>
+    </message>
+    <message>
+        <source>{line} step refused: {where}, the straight line needs J{joint} to jump by {jump}° (another posture of the arm).</source>
+        <translation>{line} 步进被拒绝：{where}，这条直线需要 J{joint} 突变 {jump}°（机械臂需改变姿态）。</translation>
+    </message>
+    <message>
+        <source>{line} step refused: the straight line leaves the arm&apos;s reach {where}.</source>
+        <translation>{line} 步进被拒绝：{where}超出机械臂可达范围。</translation>
     </message>
     <message>
         <source>J{joint} swinging: press Stop to end it.</source>
@@ -568,6 +643,10 @@
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
+        <source>Use a &amp;parameter file…</source>
+        <translation>使用参数文件(&amp;P)…</translation>
+    </message>
+    <message>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
@@ -600,6 +679,10 @@
         <translation>{mode}模式</translation>
     </message>
     <message>
+        <source>&amp;Read the controller&apos;s parameters</source>
+        <translation>读取控制器参数(&amp;R)</translation>
+    </message>
+    <message>
         <source>&amp;Pause</source>
         <translation>暂停(&amp;P)</translation>
     </message>
@@ -610,6 +693,18 @@
     <message>
         <source>Connection</source>
         <translation>连接</translation>
+    </message>
+    <message>
+        <source>not known (not connected, or not answered)</source>
+        <translation>未知（未连接或无应答）</translation>
+    </message>
+    <message>
+        <source>RobotAnno Studio {version}
+Kinematics: {backend}
+Controller firmware: {firmware}</source>
+        <translation>RobotAnno Studio {version}
+运动学：{backend}
+控制器固件：{firmware}</translation>
     </message>
     <message>
         <source>Connecting</source>
@@ -640,6 +735,14 @@
         <translation>示教</translation>
     </message>
     <message>
+        <source>Reading the controller&apos;s parameter file</source>
+        <translation>读取控制器参数文件</translation>
+    </message>
+    <message>
+        <source>Asking the firmware version</source>
+        <translation>查询固件版本</translation>
+    </message>
+    <message>
         <source>Device</source>
         <translation>设备</translation>
     </message>
@@ -658,12 +761,6 @@
     <message>
         <source>About RobotAnno Studio</source>
         <translation>关于 RobotAnno Studio</translation>
-    </message>
-    <message>
-        <source>RobotAnno Studio {version}
-Kinematics: {backend}</source>
-        <translation>RobotAnno Studio {version}
-运动学：{backend}</translation>
     </message>
     <message>
         <source>Servo: unknown</source>
@@ -721,6 +818,92 @@ Kinematics: {backend}</source>
     </message>
 </context>
 <context>
+    <name>MotionConfirmation</name>
+    <message>
+        <source>The current joint angles are not known.</source>
+        <translation>当前关节角度未知。</translation>
+    </message>
+    <message>
+        <source>Now: {angles}</source>
+        <translation>当前：{angles}</translation>
+    </message>
+    <message>
+        <source>Reset drives every joint to 0°, from where it stands now.</source>
+        <translation>复位会让每个关节从当前位置运动到 0°。</translation>
+    </message>
+    <message>
+        <source>the program in slot T_0</source>
+        <translation>文件槽 T_0 中的程序</translation>
+    </message>
+    <message>
+        <source>the program “{name}” in slot T_0</source>
+        <translation>文件槽 T_0 中的程序“{name}”</translation>
+    </message>
+    <message>
+        <source>Run starts {program} and repeats it from its first line until stopped.</source>
+        <translation>运行将启动{program}，并从第一行起循环执行，直到停止。</translation>
+    </message>
+    <message>
+        <source>Homing runs the homing file oq: the arm moves as that file says, then it idles by itself.</source>
+        <translation>回零将执行回零文件 oq：机械臂按该文件运动，结束后自动进入空闲模式。</translation>
+    </message>
+    <message>
+        <source>Once it moves, Esc or the red EMERGENCY STOP button stops the arm.</source>
+        <translation>运动开始后，按 Esc 或红色“急停”按钮可停止机械臂。</translation>
+    </message>
+    <message>
+        <source>Is the arm&apos;s whole path clear?</source>
+        <translation>机械臂的整个运动路径是否畅通无阻？</translation>
+    </message>
+    <message>
+        <source>{mode} mode: the arm will move</source>
+        <translation>{mode}模式：机械臂将会运动</translation>
+    </message>
+    <message>
+        <source>Don&apos;t ask again until I disconnect</source>
+        <translation>断开连接前不再询问</translation>
+    </message>
+</context>
+<context>
+    <name>ParameterSourceLabel</name>
+    <message>
+        <source>Parameters: reading from the controller… {count} bytes</source>
+        <translation>参数：正在从控制器读取… {count} 字节</translation>
+    </message>
+    <message>
+        <source>Parameters: controller (read {time})</source>
+        <translation>参数：控制器（{time} 读取）</translation>
+    </message>
+    <message>
+        <source>The connected controller&apos;s own parameter file, read at {time}</source>
+        <translation>已连接控制器自身的参数文件，读取于 {time}</translation>
+    </message>
+    <message>
+        <source>Parameters: file {name}</source>
+        <translation>参数：文件 {name}</translation>
+    </message>
+    <message>
+        <source>Parameter file {path}</source>
+        <translation>参数文件 {path}</translation>
+    </message>
+    <message>
+        <source>Parameters: vendor example, not this controller&apos;s</source>
+        <translation>参数：厂家示例，不是本控制器的</translation>
+    </message>
+    <message>
+        <source>The vendor&apos;s example Parameter.ini shipped with RobotAnno Studio: degrees, soft limits and kinematics may not be this arm&apos;s.</source>
+        <translation>RobotAnno Studio 随附的厂家示例 Parameter.ini：角度、软限位和运动学可能与本机械臂不符。</translation>
+    </message>
+    <message>
+        <source>Firmware: {line}</source>
+        <translation>固件：{line}</translation>
+    </message>
+    <message>
+        <source>Firmware: not known</source>
+        <translation>固件：未知</translation>
+    </message>
+</context>
+<context>
     <name>PositionPanel</name>
     <message>
         <source>Joints</source>
@@ -735,6 +918,14 @@ Kinematics: {backend}</source>
         <translation>脉冲</translation>
     </message>
     <message>
+        <source>Not homed</source>
+        <translation>未回零</translation>
+    </message>
+    <message>
+        <source>The controller was soft-reset (0x18): its counters restarted at the power-on angles wherever the arm stood. Run homing, or confirm that the arm stands at its power-on pose.</source>
+        <translation>控制器已软复位（0x18）：无论机械臂停在何处，计数器都从上电角度重新开始。请执行回零，或确认机械臂正处于上电姿态。</translation>
+    </message>
+    <message>
         <source>Tool centre point (forward kinematics)</source>
         <translation>工具中心点（正运动学）</translation>
     </message>
@@ -747,12 +938,32 @@ Kinematics: {backend}</source>
         <translation>向控制器查询 J1…J6（P=J1 … P=J6）</translation>
     </message>
     <message>
+        <source>Arm is at its power-on pose…</source>
+        <translation>机械臂处于上电姿态…</translation>
+    </message>
+    <message>
         <source>Joint line (G00 J1=… J6=…)</source>
         <translation>关节指令（G00 J1=… J6=…）</translation>
     </message>
     <message>
         <source>Cartesian line (G20 X= Y= Z= A= B= C= D=)</source>
         <translation>直角坐标指令（G20 X= Y= Z= A= B= C= D=）</translation>
+    </message>
+    <message>
+        <source>Sets the joint counters to the power-on angles (P J1=… P J6=…) and trusts them again</source>
+        <translation>将关节计数器设为上电角度（P J1=… P J6=…）并重新信任位置</translation>
+    </message>
+    <message>
+        <source>Only in debug mode: switch to Debug first.</source>
+        <translation>仅在调试模式下可用：请先切换到调试模式。</translation>
+    </message>
+    <message>
+        <source>Arm at its power-on pose</source>
+        <translation>机械臂处于上电姿态</translation>
+    </message>
+    <message>
+        <source>Does the arm stand exactly at its power-on pose ({pose})? The joint counters are then set to these angles, and Cartesian jogs and teaching are allowed again. If unsure, run homing instead.</source>
+        <translation>机械臂是否正好处于上电姿态（{pose}）？确认后关节计数器将设为这些角度，并重新允许直角坐标点动和示教。如不确定，请改为执行回零。</translation>
     </message>
     <message>
         <source>The controller reported X Y Z; the joints are not known: our model is not checked.</source>
