@@ -9,6 +9,7 @@ import sys
 from collections.abc import Sequence
 
 from app.findings import Text
+from app.robot.params.atomic_file import ReadOnlyFile
 from app.robot.params.charset import ENCODINGS, shown
 from app.robot.params.document import ParamDocument, diff
 from app.robot.params.validate import validate
@@ -122,6 +123,10 @@ def run_set(args: argparse.Namespace) -> int:
     out = args.output or args.file
     try:
         doc.save(out)
+    except ReadOnlyFile:
+        _say(Text(en=f"{out}: the file is read-only; nothing was written (save with -o to another file)",
+                  zh=f"{out}：文件为只读，未写入任何内容（可用 -o 另存为其他文件）"), lang)  # fmt: skip
+        return EXIT_TROUBLE
     except OSError as error:
         _say(Text(en=f"{out}: cannot write ({error.strerror or error})",
                   zh=f"{out}：无法写入（{error.strerror or error}）"), lang)  # fmt: skip
