@@ -1,6 +1,7 @@
 """Take the README's screenshots: the real window, connected to the simulated controller and jogged to a
 pose, rendered on the display Qt is given (run under `xvfb-run -a -s "-screen 0 1280x1024x24"`).
-Writes docs/screenshots/*.png."""
+Writes docs/screenshots/*.png. The Chinese one needs a CJK font (Debian: fonts-wqy-microhei).
+"""
 
 from __future__ import annotations
 
@@ -40,10 +41,10 @@ def shoot(lang: str, name: str) -> None:
         sim = window.connect_bar.offered()[0]
         window.connection.connect_port(PortInfo(f"sim://?state={home}", sim.description), "gbk")
         settle(app, 1.0)
-        context.session.set_mode(Mode.DEBUG).result(5)
+        context.session.set_mode(Mode.DEBUG).result(10)  # after the parameter read-back on connect
         context.session.move_joints(POSE)
         settle(app, 6.0)  # the simulator moves in real time here
-        window.speed_panel.read_from_controller()  # queries wait behind the move in the simulator
+        window.speed_panel.read_from_controller()
         window.position_panel.teach.action.trigger()
         settle(app, 1.5)
         OUT.mkdir(parents=True, exist_ok=True)
@@ -55,6 +56,33 @@ def shoot(lang: str, name: str) -> None:
     print(OUT / name)
 
 
+def shoot_parameter_choice(name: str) -> None:
+    """A controller whose parameter file has an error: the choice it leaves, the example named in amber."""
+    from app.robot.params.document import vendor_document
+
+    app = create_application(sys.argv)
+    with tempfile.TemporaryDirectory() as home:
+        doc = vendor_document()
+        doc.set("_sLp1", -200)  # J2's positive soft limit below its negative one (R012)
+        (Path(home) / "slots").mkdir()
+        (Path(home) / "slots" / "INI.slot").write_bytes(b"Parameter.ini\n" + doc.body_bytes())
+        settings = Settings(QSettings(str(Path(home) / "settings.ini"), QSettings.Format.IniFormat))
+        context = build_context(settings)
+        window = build_window(context)
+        window.resize(1366, 768)
+        window.show()
+        window.connection.connect_port(PortInfo(f"sim://?state={home}", "Simulated controller"), "gbk")
+        end = time.monotonic() + 10
+        while window.parameter_reader.choice_dialog is None and time.monotonic() < end:
+            settle(app, 0.1)
+        settle(app, 0.5)
+        app.primaryScreen().grabWindow(0).save(str(OUT / name))
+        window.close()
+        context.session.close()
+    print(OUT / name)
+
+
 if __name__ == "__main__":
+    shoot_parameter_choice("parameter-choice.png")
     shoot("en", "main-window.png")
     shoot("zh_CN", "main-window-zh.png")
