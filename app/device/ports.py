@@ -6,12 +6,19 @@ serial number, and the USB location where there is no serial number) finds the s
 
 from __future__ import annotations
 
+import re
+import sys
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from serial.tools import list_ports
 
 SIMULATOR_URL = "sim://"
+
+# pyserial 3.5's Windows lister appends the interface of the last composite (MI_xx) USB device it saw to
+# the locations of the ports listed after it (tech-notes.md): such a suffix says nothing about the socket.
+_WINDOWS_INTERFACE_SUFFIX = re.compile(r":x\.\d+$")
+_DIGITS = re.compile(r"(\d+)")
 
 # USB vendor/product ids of the usual adapters (tech-notes.md).
 _CHIPS: dict[tuple[int, int], str] = {
@@ -93,9 +100,28 @@ def describe(info: list_ports.ListPortInfo) -> PortInfo:
 
 
 def list_serial_ports(raw: Iterable[list_ports.ListPortInfo] | None = None) -> list[PortInfo]:
-    """The machine's serial ports, USB adapters first, sorted by device name."""
+    """The machine's serial ports, USB adapters first, sorted by device name as people count (COM3
+    before COM10, ttyUSB2 before ttyUSB10)."""
     infos = [describe(p) for p in (list_ports.comports() if raw is None else raw)]
-    return sorted(infos, key=lambda p: (p.identity is None, p.device))
+    return sorted(infos, key=lambda p: (p.identity is None, device_order(p.device)))
+
+
+def device_order(device: str) -> tuple[str | int, ...]:
+    """A sort key reading the numbers in a device name as numbers. re.split with a group puts text at
+    even places and digits at odd ones, so keys of any two names compare place by place."""
+    return tuple(int(part) if i % 2 else part.casefold() for i, part in enumerate(_DIGITS.split(device)))
+
+
+def find_device(device: str, ports: Sequence[PortInfo]) -> PortInfo | None:
+    """The listed port of that name (`--connect com3` finds COM3: Windows's names ignore case)."""
+    if sys.platform == "win32":
+        return next((p for p in ports if p.device.casefold() == device.casefold()), None)
+    return next((p for p in ports if p.device == device), None)
+
+
+def usb_socket(location: str | None) -> str | None:
+    """A USB location without the `:x.N` suffix pyserial's Windows lister may add to it."""
+    return _WINDOWS_INTERFACE_SUFFIX.sub("", location) if location else None
 
 
 def simulator_port() -> PortInfo:
@@ -103,8 +129,9 @@ def simulator_port() -> PortInfo:
 
 
 def find_by_identity(identity: PortIdentity, ports: Sequence[PortInfo]) -> PortInfo | None:
-    """The port that is the remembered adapter: same serial number, or (without one) same USB location;
-    a lone adapter of the same kind when neither can be matched."""
+    """The port that is the remembered adapter: same serial number, or (without one) same USB location,
+    compared without a `:x.N` suffix where the exact one is not listed; a lone adapter of the same kind
+    when neither can be matched."""
     kind = (identity.vid, identity.pid)
     same_kind = [p for p in ports if p.identity and (p.identity.vid, p.identity.pid) == kind]
     if identity.serial_number:
@@ -112,7 +139,12 @@ def find_by_identity(identity: PortIdentity, ports: Sequence[PortInfo]) -> PortI
             if p.identity and p.identity.serial_number == identity.serial_number:
                 return p
         return None
-    for p in same_kind:
-        if p.identity and identity.location and p.identity.location == identity.location:
-            return p
+    if identity.location:
+        for p in same_kind:
+            if p.identity and p.identity.location == identity.location:
+                return p
+        socket = usb_socket(identity.location)
+        in_socket = [p for p in same_kind if p.identity and usb_socket(p.identity.location) == socket]
+        if len(in_socket) == 1:
+            return in_socket[0]
     return same_kind[0] if len(same_kind) == 1 else None

@@ -11,7 +11,6 @@ from PySide6.QtCore import QCoreApplication, QLocale, Qt, QTranslator
 from PySide6.QtWidgets import QApplication
 
 from app import __version__
-from app.device.ports import PortInfo
 from app.device.session import Session
 from app.resources import resource
 from app.robot.params.document import vendor_parameters
@@ -79,12 +78,11 @@ def build_window(context: StudioContext, connect: str | None = None) -> MainWind
     context.bridge.setParent(window)
     context.robot.setParent(window)
     if connect:
-        offered = window.connect_bar.offered()
+        encoding = context.settings.get(keys.ENCODING)
         if connect.rstrip("/") in ("sim:", "sim"):
-            port = offered[0]
+            window.connection.connect_port(window.connect_bar.offered()[0], encoding)
         else:
-            port = next((p for p in offered if p.device == connect), PortInfo(connect, connect))
-        window.connection.connect_port(port, context.settings.get(keys.ENCODING))
+            window.connection.connect_named(connect, encoding)
     return window
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from PySide6.QtCore import QObject, Signal, Slot
 
 from app.device.events import SessionState, StateChanged
-from app.device.ports import PortIdentity, PortInfo
+from app.device.ports import PortIdentity, PortInfo, find_device
 from app.ui import settings as keys
 from app.ui.connect_bar import ConnectBar
 from app.ui.connection_status import ConnectionStatus
@@ -33,12 +33,30 @@ class ConnectionController(QObject):
         if last_url or identity:
             bar.remember(last_url, identity)
         bar.set_encoding(context.settings.get(keys.ENCODING))
+        self._named: tuple[str, str] | None = None  # a port named on the command line, until listed
+        bar.scanner.found.connect(self._on_ports_listed)
         bar.connect_requested.connect(self.connect_port)
         bar.disconnect_requested.connect(self.disconnect)
         context.bridge.state_changed.connect(self._on_state)
 
+    def connect_named(self, device: str, encoding: str) -> None:
+        """Connect to a port named on the command line (`--connect COM3`) once the bar's scan has listed
+        it, so that its USB identity is remembered and a renumbered adapter is found again; by its name
+        alone where the scan does not list it (a plain COM port, a socket:// URL)."""
+        self._named = (device, encoding)
+        self._status.show_port(device)
+        self._bar.scanner.scan()  # where the bar's own first scan still runs, its result is the one used
+
+    @Slot(list)
+    def _on_ports_listed(self, ports: list[PortInfo]) -> None:
+        if self._named is None:
+            return
+        device, encoding = self._named
+        self.connect_port(find_device(device, ports) or PortInfo(device, device), encoding)
+
     @Slot(object, str)
     def connect_port(self, port: PortInfo, encoding: str) -> None:
+        self._named = None  # whatever was asked last wins
         settings = self._context.settings
         settings.set(keys.LAST_PORT_URL, port.device)
         settings.set(keys.LAST_PORT_IDENTITY, port.identity.to_text() if port.identity else "")
@@ -50,6 +68,7 @@ class ConnectionController(QObject):
 
     @Slot()
     def disconnect(self) -> None:
+        self._named = None
         self.reconnector.cancel()
         self.disconnecting.emit()
         self._context.session.disconnect()

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from serial.tools.list_ports_common import ListPortInfo
 
-from app.device.ports import PortIdentity, find_by_identity, list_serial_ports
+from app.device.ports import PortIdentity, find_by_identity, find_device, list_serial_ports, usb_socket
 
 
 def _port(device: str, vid: int | None = None, pid: int | None = None, serial: str | None = None,
@@ -55,3 +55,42 @@ def test_ch340_without_serial_is_found_by_usb_location() -> None:
 def test_identity_text_rejects_garbage() -> None:
     assert PortIdentity.from_text("not an identity") is None
     assert PortIdentity.from_text("zz:yy::") is None
+
+
+def test_com_ports_are_sorted_by_number() -> None:
+    ports = list_serial_ports([_port("COM10"), _port("COM3"), _port("COM1"), _port("COM22", 0x1A86, 0x7523),
+                               _port("COM4", 0x1A86, 0x7523)])  # fmt: skip
+    assert [p.device for p in ports] == ["COM4", "COM22", "COM1", "COM3", "COM10"]
+    linux = list_serial_ports([_port("/dev/ttyUSB10"), _port("/dev/ttyS0"), _port("/dev/ttyUSB2")])
+    assert [p.device for p in linux] == ["/dev/ttyS0", "/dev/ttyUSB2", "/dev/ttyUSB10"]
+
+
+def test_the_windows_listers_interface_suffix_does_not_hide_the_adapter() -> None:
+    # Remembered while a composite device was listed before it, found again without (and the reverse).
+    remembered = PortIdentity(0x1A86, 0x7523, None, "1-4.2:x.0")
+    ports = list_serial_ports([_port("COM5", 0x1A86, 0x7523, None, "1-4.1"),
+                               _port("COM6", 0x1A86, 0x7523, None, "1-4.2")])  # fmt: skip
+    found = find_by_identity(remembered, ports)
+    assert found is not None and found.device == "COM6"
+    plain = PortIdentity(0x1A86, 0x7523, None, "1-4.1")
+    suffixed = list_serial_ports([_port("COM5", 0x1A86, 0x7523, None, "1-4.1:x.2"),
+                                  _port("COM6", 0x1A86, 0x7523, None, "1-4.2:x.2")])  # fmt: skip
+    found = find_by_identity(plain, suffixed)
+    assert found is not None and found.device == "COM5"
+    assert usb_socket("1-4.2:x.0") == "1-4.2" and usb_socket("1-4.2") == "1-4.2" and usb_socket(None) is None
+
+
+def test_an_exact_location_wins_over_one_without_the_suffix() -> None:
+    # Two interfaces of one composite adapter: the remembered interface, not the first one listed.
+    ports = list_serial_ports([_port("COM7", 0x1A86, 0x55D4, None, "1-3:x.0"),
+                               _port("COM8", 0x1A86, 0x55D4, None, "1-3:x.2")])  # fmt: skip
+    found = find_by_identity(PortIdentity(0x1A86, 0x55D4, None, "1-3:x.2"), ports)
+    assert found is not None and found.device == "COM8"
+    assert find_by_identity(PortIdentity(0x1A86, 0x55D4, None, "1-3"), ports) is None  # which one: unknown
+
+
+def test_a_device_is_found_by_its_name() -> None:
+    ports = list_serial_ports([_port("COM3", 0x1A86, 0x7523), _port("/dev/ttyUSB0")])
+    found = find_device("COM3", ports)
+    assert found is not None and found.identity is not None
+    assert find_device("COM9", ports) is None
