@@ -110,6 +110,14 @@ class JobFinished:
     error: Text = NO_ERROR
 
 
+@dataclass(frozen=True, slots=True)
+class InternalError:
+    """A bug caught in one of the session's threads, which went on: reported once per kind (faults.py)."""
+
+    where: str  # "link reader: on_receive", "session poller", "job runner: emit"
+    text: str  # the exception, "ValueError: …"; its traceback is in the log
+
+
 SessionEvent = (
     StateChanged
     | ModeChanged
@@ -120,4 +128,5 @@ SessionEvent = (
     | TrafficPassed
     | JobProgress
     | JobFinished
+    | InternalError
 )

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import logging
 import queue
 import threading
 from collections.abc import Callable
@@ -11,7 +12,10 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from app.device.events import JobFinished, JobKind, JobProgress, SessionEvent
+from app.device.faults import FaultWatch
 from app.findings import Text
+
+_log = logging.getLogger(__name__)
 
 
 class _Explained(Exception):
@@ -56,10 +60,12 @@ class Job:
 
 
 class JobRunner:
-    """One worker thread executing jobs in order; reports progress and the end of each as events."""
+    """One worker thread executing jobs in order; reports progress and the end of each as events. An `emit`
+    that raises is logged and reported once (faults.py): neither the job nor the thread ends with it."""
 
-    def __init__(self, emit: Callable[[SessionEvent], None]) -> None:
-        self._emit = emit
+    def __init__(self, emit: Callable[[SessionEvent], None], faults: FaultWatch | None = None) -> None:
+        self._emit_to = emit
+        self._faults = faults if faults is not None else FaultWatch(_log)
         self._ids = itertools.count(1)
         self._queue: queue.Queue[tuple[Job, Callable[[Job], Any]] | None] = queue.Queue()
         self._current: Job | None = None
@@ -95,21 +101,32 @@ class JobRunner:
         if threading.current_thread() is not self._thread:
             self._thread.join(timeout)
 
+    def _emit(self, event: SessionEvent) -> None:
+        try:
+            self._emit_to(event)
+        except Exception as exc:
+            self._faults.caught("job runner: emit", exc)
+
     def _loop(self) -> None:
         while (item := self._queue.get()) is not None:
-            job, work = item
-            self._current = job
             try:
-                if job.cancelled:
-                    raise JobCancelled(Text(f"{job.kind.value} cancelled", "已取消"))
-                result = work(job)
-            except Exception as exc:  # every failure is reported as an event, never lost in a thread
-                self._finish(job, exc)
-            else:
-                job.future.set_result(result)
-                self._emit(JobFinished(job.id, job.kind, True))
-            finally:
-                self._current = None
+                self._run(*item)
+            except Exception as exc:  # a bug here must not leave every later job waiting forever
+                self._faults.caught("job runner", exc)
+
+    def _run(self, job: Job, work: Callable[[Job], Any]) -> None:
+        self._current = job
+        try:
+            if job.cancelled:
+                raise JobCancelled(Text(f"{job.kind.value} cancelled", "已取消"))
+            result = work(job)
+        except Exception as exc:  # every failure is reported as an event, never lost in a thread
+            self._finish(job, exc)
+        else:
+            job.future.set_result(result)
+            self._emit(JobFinished(job.id, job.kind, True))
+        finally:
+            self._current = None
 
     def _finish(self, job: Job, exc: Exception) -> None:
         if not job.future.done():

@@ -2,26 +2,32 @@
 
 No call into a Link waits on the port: `send` queues, a writer thread writes. Stop and emergency-stop bytes
 go through `send_urgent`, ahead of anything queued. A port that vanishes ends in one `on_lost` call, never
-an exception in the caller. Only the reader thread closes the port (pyserial's cancel_read is racy).
+an exception in the caller. Only the reader thread closes the port (pyserial's cancel_read is racy). A
+callback that raises is logged and reported once (faults.py), and the thread goes on.
 """
 
 from __future__ import annotations
 
 import contextlib
 import itertools
+import logging
 import threading
 import time
 from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import Enum
+from typing import TypeVar
 
 import serial
 
 from app.device import conventions
+from app.device.faults import FaultWatch
 from app.device.messages import ControlByte
 
 SOFT_RESET = bytes([ControlByte.SOFT_RESET])
+_log = logging.getLogger(__name__)
+T = TypeVar("T")
 
 
 class Origin(Enum):
@@ -97,12 +103,14 @@ class Link:
         on_lost: Callable[[str], None],
         on_traffic: Callable[[Traffic], None] | None = None,
         clock: Callable[[], float] = time.monotonic,
+        faults: FaultWatch | None = None,
     ) -> None:
         self._port = port
         self._on_receive = on_receive
         self._on_lost = on_lost
         self._on_traffic = on_traffic
         self._clock = clock
+        self._faults = faults if faults is not None else FaultWatch(_log)
         self._lock = threading.Condition()
         self._queue: deque[_Outgoing] = deque()
         self._urgent: deque[_Outgoing] = deque()
@@ -112,8 +120,8 @@ class Link:
         self._lost_reported = False
         self._reader = threading.Thread(target=self._read_loop, name="link-reader", daemon=True)
         self._writer = threading.Thread(target=self._write_loop, name="link-writer", daemon=True)
+        self._writer.start()  # first: a reader failing at once joins the writer, which must have started
         self._reader.start()
-        self._writer.start()
 
     @classmethod
     def open(cls, url: str, **callbacks) -> Link:
@@ -196,6 +204,13 @@ class Link:
                 thread.join(timeout)
 
     # --- threads --------------------------------------------------------------------------------
+    def _call(self, where: str, callback: Callable[[T], None], argument: T) -> None:
+        """A callback's bug must not end the thread that calls it (the port would close unreported)."""
+        try:
+            callback(argument)
+        except Exception as exc:
+            self._faults.caught(where, exc)
+
     def _next_item(self) -> _Outgoing | None:
         with self._lock:
             while not self._closing and not self._lost_reported and not self._queue and not self._urgent:
@@ -211,7 +226,8 @@ class Link:
     def _write(self, data: bytes, origin: Origin) -> None:
         # Recorded as the bytes go to the port, before a fast answer can be recorded ahead of them.
         if self._on_traffic is not None:
-            self._on_traffic(Traffic(self._clock(), Direction.OUT, data, origin))
+            traffic = Traffic(self._clock(), Direction.OUT, data, origin)
+            self._call("link writer: on_traffic", self._on_traffic, traffic)
         self._port.write(data)
 
     def _write_loop(self) -> None:
@@ -219,6 +235,9 @@ class Link:
             while (item := self._next_item()) is not None:
                 self._write_item(item)
         except (serial.SerialException, OSError, ValueError, TypeError) as exc:
+            self._report_lost(f"write failed: {exc}")
+        except Exception as exc:  # a port that fails in a way pyserial does not document: lost all the same
+            self._faults.caught("link writer: write", exc)
             self._report_lost(f"write failed: {exc}")
 
     def _write_item(self, item: _Outgoing) -> None:
@@ -257,10 +276,15 @@ class Link:
                     # Windows: after a USB unplug is_open stays True and the next read raises.
                     self._report_lost(f"read failed: {exc}")
                     break
+                except Exception as exc:  # undocumented: the port cannot be read, which is a loss too
+                    self._faults.caught("link reader: read", exc)
+                    self._report_lost(f"read failed: {exc}")
+                    break
                 if data:
                     if self._on_traffic is not None:
-                        self._on_traffic(Traffic(self._clock(), Direction.IN, data))
-                    self._on_receive(data)
+                        traffic = Traffic(self._clock(), Direction.IN, data)
+                        self._call("link reader: on_traffic", self._on_traffic, traffic)
+                    self._call("link reader: on_receive", self._on_receive, data)
         finally:
             if threading.current_thread() is not self._writer:
                 self._writer.join(1.0)  # let the last urgent bytes out before the port closes
@@ -278,4 +302,4 @@ class Link:
             self._queue.clear()
             self._urgent.clear()
             self._lock.notify_all()
-        self._on_lost(reason)
+        self._call("link: on_lost", self._on_lost, reason)

@@ -3,11 +3,13 @@
 Threads: the link's reader feeds the decoder here (`_on_bytes`); a poller thread sends `0x05`; a job
 thread runs long operations (mode changes, uploads, read-backs). Every method is safe to call from the GUI
 thread and returns at once. Events go to one `listener`, called from those threads; the Qt bridge in
-`app/ui/` queues them to the GUI thread.
+`app/ui/` queues them to the GUI thread. A bug caught in any of those threads (a listener that raises
+included) is logged with its traceback and reported once as an `InternalError`; the thread goes on.
 """
 
 from __future__ import annotations
 
+import logging
 import threading
 import time
 from collections.abc import Callable, Mapping
@@ -22,6 +24,7 @@ from app.device.emergency_stop import EStopPart, emergency_stop_parts
 from app.device.events import (
     TRANSITIONS,
     HealthChanged,
+    InternalError,
     JobKind,
     MessageReceived,
     ModeChanged,
@@ -32,6 +35,7 @@ from app.device.events import (
     StateChanged,
     TrafficPassed,
 )
+from app.device.faults import Fault, FaultWatch
 from app.device.jobs import Job, JobFailed, JobRunner
 from app.device.link import Direction, Link, LinkError, Origin, Traffic, open_serial
 from app.device.messages import ControlByte, Message, Mode, ModeReport, TeachPosition, ValueReply
@@ -43,6 +47,7 @@ from app.robot.kinematics.base import CartesianAxis, Pose
 from app.robot.params.model import RobotParameters
 
 M = TypeVar("M", bound=Message)  # the kind of reply a job waits for
+_log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True, slots=True)
@@ -82,7 +87,8 @@ class Session:
         self._port: serial.SerialBase | None = None  # kept after a loss, to reopen the same adapter
         self._closer: threading.Thread | None = None
         self._stop = threading.Event()
-        self._jobs = JobRunner(self._emit)
+        self.faults = FaultWatch(_log, self._report_fault)  # shared by the link, the jobs and the poller
+        self._jobs = JobRunner(self._emit, self.faults)
         self._poller = threading.Thread(target=self._poll_loop, name="session-poller", daemon=True)
         self._poller.start()
 
@@ -112,7 +118,13 @@ class Session:
         return self._answered, self._missed
 
     def _emit(self, event: SessionEvent) -> None:
-        self._listener(event)
+        try:
+            self._listener(event)
+        except Exception as exc:  # the session's own bookkeeping goes on (messages logged, state kept)
+            self.faults.caught("session listener", exc)
+
+    def _report_fault(self, fault: Fault) -> None:
+        self._listener(InternalError(fault.where, fault.error))  # unguarded: FaultWatch catches a failure
 
     def _set_state(self, state: SessionState, reason: str = "") -> None:
         with self._lock:
@@ -182,7 +194,13 @@ class Session:
         return self._jobs.submit(JobKind.RECONNECT, work)
 
     def _start_link(self, port: serial.SerialBase) -> None:
-        link = Link(port, on_receive=self._on_bytes, on_lost=self._on_lost, on_traffic=self._on_traffic)
+        link = Link(
+            port,
+            on_receive=self._on_bytes,
+            on_lost=self._on_lost,
+            on_traffic=self._on_traffic,
+            faults=self.faults,
+        )
         with self._lock:
             self._port = port
             self._link = link
@@ -292,10 +310,16 @@ class Session:
             now = time.monotonic()
             if now >= next_position:
                 next_position = now + position_period
-                self._poll_positions()
+                self._poll_guarded(self._poll_positions)
             if now >= next_mode:
                 next_mode = now + mode_period
-                self._poll_mode()
+                self._poll_guarded(self._poll_mode)
+
+    def _poll_guarded(self, poll: Callable[[], None]) -> None:
+        try:
+            poll()
+        except Exception as exc:  # a bug in one poll must not end polling (link health would freeze)
+            self.faults.caught("session poller", exc)
 
     def _poll_mode(self) -> None:
         with self._lock:
