@@ -6,6 +6,7 @@ import argparse
 import sys
 
 from app import __version__
+from app.command_line import prepare_streams, run_to_closed_pipe
 from app.device import cli as device_cli
 from app.program import cli as program_cli
 from app.robot import cli as robot_cli
@@ -29,6 +30,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """The entry point of `python -m app` and of the installed commands."""
+    prepare_streams()
+    return run_to_closed_pipe(lambda: _run(argv))
+
+
+def _run(argv: list[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if args.command is None:

@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import argparse
-import json
-import os
 import sys
 from collections.abc import Sequence
 
+from app.command_line import display_language, json_text
 from app.findings import Finding
 from app.program.checker import check
 from app.program.parser import parse_program
@@ -39,7 +38,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("files", nargs="+", metavar="FILE", help="program files (UTF-8 or GBK)")
     parser.add_argument("--params", metavar="INI", help="a Parameter.ini: check soft limits and reach too")
     parser.add_argument("--json", action="store_true", help="print a JSON list of the findings")
-    parser.add_argument("--lang", choices=("en", "zh"), help="language of messages (default: from LANG)")
+    parser.add_argument("--lang", choices=("en", "zh"), help="language of messages (default: the system's)")
     parser.add_argument(
         "--encoding",
         choices=ENCODINGS,
@@ -50,7 +49,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def default_lang() -> str:
-    return "zh" if os.environ.get("LANG", "").lower().startswith("zh") else "en"
+    """The user's display language (Windows's, or the locale's elsewhere), as the window speaks it."""
+    return display_language()
 
 
 def decode(data: bytes) -> str:
@@ -87,7 +87,7 @@ def run_lint(args: argparse.Namespace) -> int:
             status = EXIT_FINDINGS
     if args.json:
         listed = [f.to_json(name, lang) for name, findings in results for f in findings]
-        print(json.dumps(listed, ensure_ascii=False, indent=2))
+        print(json_text(listed))
     else:
         for name, findings in results:
             for finding in findings:

@@ -11,6 +11,7 @@ from PySide6.QtCore import QCoreApplication, QLocale, Qt, QTranslator
 from PySide6.QtWidgets import QApplication
 
 from app import __version__
+from app.command_line import display_language
 from app.device.session import Session
 from app.resources import resource
 from app.robot.params.document import vendor_parameters
@@ -29,8 +30,9 @@ def simulator_url(state_dir: Path) -> str:
 
 
 def install_translator(app: QApplication, lang: str | None) -> QTranslator | None:
-    """Chinese from the shipped .qm where the system (or --lang) asks for it; English is the source."""
-    name = lang or QLocale.system().name()
+    """Chinese from the shipped .qm where the user's display language (or --lang) asks for it; English is
+    the source. The command line picks its language by the same function."""
+    name = lang or display_language()
     if not name.lower().startswith("zh"):
         QLocale.setDefault(QLocale(QLocale.Language.English, QLocale.Country.UnitedStates))
         return None

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 from collections.abc import Sequence
 
+from app.command_line import display_language
 from app.findings import Text
 from app.robot.params.atomic_file import ReadOnlyFile
 from app.robot.params.charset import ENCODINGS, shown
@@ -59,12 +59,13 @@ def add_actions(parser: argparse.ArgumentParser) -> None:
 
 
 def _common(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--lang", choices=("en", "zh"), help="language of messages (default: from LANG)")
+    parser.add_argument("--lang", choices=("en", "zh"), help="language of messages (default: the system's)")
     parser.add_argument("--encoding", choices=ENCODINGS, help="encoding of the file(s) (default: detect)")
 
 
 def default_lang() -> str:
-    return "zh" if os.environ.get("LANG", "").lower().startswith("zh") else "en"
+    """The user's display language (Windows's, or the locale's elsewhere), as the window speaks it."""
+    return display_language()
 
 
 # --- actions -------------------------------------------------------------------------------------
