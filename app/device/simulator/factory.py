@@ -13,8 +13,8 @@ from app.device.simulator.ticker import Ticker
 
 
 def make_controller(options: SimOptions) -> SimulatedController:
-    store: StateStore = FolderStore(options.state) if options.state is not None else MemoryStore()
     clock: Clock = ManualClock() if options.clock is ClockKind.MANUAL else WallClock()
+    store: StateStore = FolderStore(options.state, clock.now) if options.state is not None else MemoryStore()
     return SimulatedController(store, clock, step_s=options.step_ms / 1000.0)
 
 

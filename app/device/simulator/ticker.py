@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import logging
 import threading
 
+from app.device.faults import FaultWatch
 from app.device.simulator.controller import SimulatedController
 
 TICK_PERIOD_S = 0.005  # the simulation still steps in 1 ms ticks; this is how often it catches up
+_log = logging.getLogger(__name__)
 
 
 class Ticker:
@@ -15,6 +18,7 @@ class Ticker:
         self._period = period_s
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
+        self.faults = FaultWatch(_log)
 
     def start(self) -> None:
         if self._thread is not None:
@@ -37,4 +41,7 @@ class Ticker:
 
     def _run(self) -> None:
         while not self._stop.wait(self._period):
-            self._controller.catch_up()
+            try:
+                self._controller.catch_up()
+            except Exception as exc:  # a bug in one tick must not stop the clock: the simulator would freeze
+                self.faults.caught("simulator ticker", exc)
