@@ -1,5 +1,5 @@
-"""The traffic log a technician sends to support: rotating files in the user's log folder, written off the GUI
-thread, and the action that opens that folder."""
+"""The traffic log a technician sends to support: a file per session in the user's log folder (log_files.py),
+written off the GUI thread, and the action that opens that folder."""
 
 from __future__ import annotations
 
@@ -7,17 +7,18 @@ import logging
 import queue
 from collections.abc import Iterable
 from datetime import datetime
-from logging.handlers import QueueHandler, QueueListener, RotatingFileHandler
+from logging.handlers import QueueHandler, QueueListener
 from pathlib import Path
 
 from PySide6.QtCore import QObject, QUrl, Slot
 from PySide6.QtGui import QAction, QDesktopServices
 
+from app.ui.log_files import SessionLogFiles
 from app.ui.user_folders import log_folder
 
-LOG_FILE_NAME = "traffic.log"
-MAX_BYTES = 5 * 1024 * 1024
-BACKUP_COUNT = 5  # traffic.log.1 … traffic.log.5: 30 MB at most
+MAX_BYTES = 5 * 1024 * 1024  # a part of a session's file, small enough to mail
+MAX_TOTAL_BYTES = 30 * 1024 * 1024  # the whole folder, oldest files deleted first
+MAX_AGE_DAYS = 30
 
 
 def default_log_folder() -> Path:
@@ -25,17 +26,21 @@ def default_log_folder() -> Path:
 
 
 class TrafficLog:
-    """`write` only puts lines on a queue; a QueueListener thread writes them to `traffic.log`, rotating at
-    `max_bytes`. Call `stop` when the application ends (it writes what is queued, then closes the file).
+    """`write` only puts lines on a queue; a QueueListener thread writes them to this session's file
+    (`traffic-DATE_TIME.log`, a new part past `max_bytes`; the folder kept under `max_total_bytes` and
+    `max_age_days`). Call `stop` when the application ends (it writes what is queued, then closes the file).
 
     Raises OSError where the folder cannot be created or the file opened."""
 
-    def __init__(self, folder: Path, max_bytes: int = MAX_BYTES, backup_count: int = BACKUP_COUNT) -> None:
+    def __init__(
+        self,
+        folder: Path,
+        max_bytes: int = MAX_BYTES,
+        max_total_bytes: int = MAX_TOTAL_BYTES,
+        max_age_days: float = MAX_AGE_DAYS,
+    ) -> None:
         self._folder = folder
-        folder.mkdir(parents=True, exist_ok=True)
-        self._file = RotatingFileHandler(
-            folder / LOG_FILE_NAME, maxBytes=max_bytes, backupCount=backup_count, encoding="utf-8"
-        )
+        self._file = SessionLogFiles(folder, max_bytes, max_total_bytes, max_age_days)
         self._file.setFormatter(logging.Formatter("%(message)s"))
         self._queue: queue.SimpleQueue[logging.LogRecord] = queue.SimpleQueue()
         # A logger of our own, outside logging's registry: no global state, no propagation to the root.
@@ -53,7 +58,8 @@ class TrafficLog:
 
     @property
     def path(self) -> Path:
-        return self._folder / LOG_FILE_NAME
+        """The file being written (a session's next part once the current one is full)."""
+        return self._file.path
 
     @property
     def running(self) -> bool:

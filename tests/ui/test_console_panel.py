@@ -330,7 +330,7 @@ def test_the_log_file_receives_every_record(qtbot, panel, context, tmp_path) -> 
     _wait_row(qtbot, panel, r"IN         VE=\d+$")
     assert panel.traffic_log is not None
     panel.traffic_log.flush()
-    text = (tmp_path / "log" / "traffic.log").read_text(encoding="utf-8")
+    text = panel.traffic_log.path.read_text(encoding="utf-8")
     assert re.search(rf"^\d{{4}}-\d\d-\d\d {_STAMP} OUT user   P=VE$", text, re.MULTILINE)
     assert re.search(rf"^\d{{4}}-\d\d-\d\d {_STAMP} IN         VE=\d+$", text, re.MULTILINE)
     assert re.search(r"OUT poll   0x05 QUERY$", text, re.MULTILINE)  # hidden in the view, kept in the log
