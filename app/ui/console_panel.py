@@ -10,6 +10,7 @@ alone (`!DEBUG`, `!0x05`, `!STOP`).
 from __future__ import annotations
 
 import contextlib
+import logging
 import re
 import threading
 import time
@@ -36,6 +37,7 @@ from app.device.events import StateChanged
 from app.device.link import Traffic
 from app.device.messages import ControlByte
 from app.device.traffic_format import RowFormatter, TrafficSplitter
+from app.robot.params.atomic_file import write_atomic
 from app.ui.context import StudioContext
 from app.ui.language import message_language
 from app.ui.settings import CONSOLE_HIDE_POLLS, CONSOLE_HISTORY
@@ -45,10 +47,14 @@ from app.widgets.traffic_view import TrafficModel, TrafficView
 FLUSH_MS = 50
 UNFINISHED_WAIT_S = 0.3  # a line still without its end after this long is shown as it is
 HISTORY_CAP = 200
+# Closing the window waits this long for a save, then for the log writer: under a second in all.
+SAVE_WAIT_S = 0.3
+LOG_STOP_WAIT_S = 0.4
 CONTROL_PREFIX = "!"
 _CONTROL_VALUE = re.compile(r"0X([0-9A-F]{1,2})")
 # Hold-jogs and swings run until a stop line: from the console nothing would stop them at a soft limit.
 _HOLD_MOTION = re.compile(r"(J[1-6][+\-<>]|T[XYZABC][+\-])", re.IGNORECASE)
+_log = logging.getLogger(__name__)
 
 
 # --- the command line's language ------------------------------------------------------------------
@@ -344,22 +350,27 @@ class ConsolePanel(QWidget):
         self.model.clear()
 
     def save_to(self, path: Path) -> None:
-        """Write the records shown, with dates, to `path` on a small thread; `saved` tells the outcome."""
-        # Formatting 50,000 rows takes ~170 ms: done on the save thread, not here.
+        """Write the records shown, with dates, to `path` on a small thread; `saved` tells the outcome. The
+        file is replaced in one step, so a save cut short (the process ends) leaves the old one whole."""
+        # Formatting 50,000 rows takes ~170 ms: done on the save thread, not here. A daemon: closing the
+        # window waits for it only SAVE_WAIT_S.
         make_lines = self.model.text_maker(with_date=True)
-        thread = threading.Thread(target=self._write_file, args=(Path(path), make_lines), name="console-save")
+        thread = threading.Thread(
+            target=self._write_file, args=(Path(path), make_lines), name=f"console-save {path}", daemon=True
+        )
         self._save_threads = [t for t in self._save_threads if t.is_alive()]
         self._save_threads.append(thread)
         thread.start()
 
     def shutdown(self) -> None:
         """For the main window's closeEvent: show and log what is still collected, finish a save, then
-        stop the log writer (it writes what is queued and closes the file). Safe to call twice."""
+        stop the log writer (it writes what is queued and closes the file). Safe to call twice. Bounded in
+        time: a save or a log writer held up by a slow disk goes on in the background (and is logged)."""
         self._flush_timer.stop()
         self._flush(final=True)
-        self._join_save()
-        if self.traffic_log is not None:
-            self.traffic_log.stop()
+        self._join_save(SAVE_WAIT_S)
+        if self.traffic_log is not None and not self.traffic_log.stop(LOG_STOP_WAIT_S):
+            _log.warning("the traffic log is still being written; it goes on in the background")
 
     # --- traffic ----------------------------------------------------------------------------------
     @Slot(object)
@@ -452,14 +463,17 @@ class ConsolePanel(QWidget):
         lines = make_lines()
         count = len(lines)
         try:
-            path.write_text("".join(line + "\n" for line in lines), encoding="utf-8")
+            write_atomic(path, "".join(line + "\n" for line in lines).encode("utf-8"), keep_backup=False)
             error = ""
         except OSError as exc:
             error = f"{path}: {exc.strerror or exc}"
         with contextlib.suppress(RuntimeError):  # the panel was deleted while the file was being written
             self._save_finished.emit(str(path), count, error)
 
-    def _join_save(self) -> None:
+    def _join_save(self, timeout: float) -> None:
         threads, self._save_threads = self._save_threads, []
+        deadline = time.monotonic() + timeout
         for thread in threads:
-            thread.join()
+            thread.join(max(0.0, deadline - time.monotonic()))
+            if thread.is_alive():  # the file is replaced only once complete: never a half-written one
+                _log.warning("%s still runs; it goes on in the background", thread.name)

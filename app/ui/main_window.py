@@ -16,7 +16,7 @@ from PySide6.QtWidgets import (
 )
 
 from app import __version__
-from app.device.events import JobFinished, JobKind
+from app.device.events import InternalError, JobFinished, JobKind
 from app.device.messages import Mode
 from app.ui import settings as keys
 from app.ui.connect_bar import ConnectBar
@@ -99,6 +99,7 @@ class MainWindow(QMainWindow):
         context.robot.changed.connect(self._show_safety)
         self._failure_shown: tuple[JobKind, str] | None = None  # the job failure the status bar shows
         context.bridge.job_finished.connect(self._on_job_finished)
+        context.bridge.internal_error.connect(self._show_internal_error)
         context.bridge.mode_changed.connect(self.status.show_mode)
         context.bridge.health_changed.connect(self.status.show_health)
         self._show_servo(None)
@@ -225,6 +226,12 @@ class MainWindow(QMainWindow):
             # A failure still shown is over once a job of its kind succeeds: it must not stand beside a
             # panel's "confirmed" as if it were the present state.
             self.statusBar().clearMessage()
+
+    @Slot(object)
+    def _show_internal_error(self, event: InternalError) -> None:
+        # Once per kind of failure (faults.py): the window goes on, but the technician should tell support.
+        text = self.tr("Internal error in {where}: {error}. The application goes on; the details are logged.")
+        self.statusBar().showMessage(text.format(where=event.where, error=event.text), 30_000)
 
     @Slot(str)
     def _show_emergency_stop(self, text: str) -> None:

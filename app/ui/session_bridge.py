@@ -6,6 +6,7 @@ from PySide6.QtCore import QObject, Qt, Signal, Slot
 
 from app.device.events import (
     HealthChanged,
+    InternalError,
     JobFinished,
     JobProgress,
     MessageReceived,
@@ -30,6 +31,7 @@ class SessionBridge(QObject):
     traffic = Signal(object)  # Traffic
     job_progress = Signal(object)  # JobProgress
     job_finished = Signal(object)  # JobFinished
+    internal_error = Signal(object)  # InternalError
 
     _posted = Signal(object)
 
@@ -63,3 +65,5 @@ class SessionBridge(QObject):
                 self.job_progress.emit(event)
             case JobFinished():
                 self.job_finished.emit(event)
+            case InternalError():
+                self.internal_error.emit(event)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import logging
 import queue
+import threading
 from collections.abc import Iterable
 from datetime import datetime
 from logging.handlers import QueueHandler, QueueListener
@@ -81,12 +82,21 @@ class TrafficLog:
         self._file.flush()
         self._listener.start()
 
-    def stop(self) -> None:
-        """Write what is queued and close the file; later writes are dropped. Safe to call twice."""
+    def stop(self, timeout: float | None = None) -> bool:
+        """Write what is queued and close the file; later writes are dropped. Safe to call twice. With a
+        `timeout` (the GUI thread, closing) it waits no longer: a writer held up by a slow disk finishes on a
+        daemon thread, and False says so."""
         listener, self._listener = self._listener, None
-        if listener is not None:
-            listener.stop()
-            self._file.close()
+        if listener is None:
+            return True
+        finisher = threading.Thread(target=self._finish, args=(listener,), name="log-stop", daemon=True)
+        finisher.start()
+        finisher.join(timeout)
+        return not finisher.is_alive()
+
+    def _finish(self, listener: QueueListener) -> None:
+        listener.stop()  # QueueListener.stop joins its thread without a bound
+        self._file.close()
 
 
 class LogFolderOpener(QObject):
