@@ -8,7 +8,7 @@ from pathlib import Path
 from urllib.parse import quote
 
 from PySide6.QtCore import QCoreApplication, QLocale, Qt, QTranslator
-from PySide6.QtWidgets import QApplication
+from PySide6.QtWidgets import QApplication, QMessageBox
 
 from app import __version__
 from app.command_line import display_language
@@ -16,11 +16,13 @@ from app.device.session import Session
 from app.resources import resource
 from app.robot.params.document import vendor_parameters
 from app.ui import settings as keys
+from app.ui.app_icon import application_icon
 from app.ui.context import StudioContext
 from app.ui.main_window import MainWindow
 from app.ui.robot_model import RobotModel
 from app.ui.session_bridge import SessionBridge
 from app.ui.settings import Settings
+from app.ui.single_instance import SingleInstance
 from app.ui.user_folders import APP_NAME, ORGANISATION, data_folder
 
 
@@ -53,6 +55,7 @@ def create_application(argv: list[str]) -> QApplication:
     app.setOrganizationName(ORGANISATION)
     app.setApplicationVersion(__version__)
     app.setStyle("Fusion")  # the same look on every Windows PC and in our screenshots
+    app.setWindowIcon(application_icon())  # every window's, and the taskbar's
     return app  # type: ignore[return-value]
 
 
@@ -91,10 +94,28 @@ def build_window(context: StudioContext, connect: str | None = None) -> MainWind
 def run_gui(connect: str | None = None, lang: str | None = None) -> int:
     app = create_application(sys.argv)
     install_translator(app, lang)
+    instance = SingleInstance(data_folder())
+    if not instance.claim():
+        return _already_running(instance)
+    instance.listen()  # before the window is built: a second start meanwhile waits for its answer
     context = build_context()
     window = build_window(context, connect)
+    instance.show_on_request(window)
     window.show()
     try:
         return app.exec()
     finally:
         context.session.close()
+        instance.release()
+
+
+def _already_running(instance: SingleInstance) -> int:
+    """A second start: the first window comes to the front, and this one ends (0) with a word; 1 where the
+    first did not answer."""
+    raised = instance.ask_to_raise()
+    text = instance.already_running(raised)
+    if sys.stdout is not None:
+        print(text)
+    elif not raised:  # started without a console (the gui-script on Windows): a box, or nothing is seen
+        QMessageBox.warning(None, APP_NAME, text)
+    return 0 if raised else 1
