@@ -18,12 +18,13 @@ from app.robot.params.document import vendor_parameters
 from app.ui import settings as keys
 from app.ui.app_icon import application_icon
 from app.ui.context import StudioContext
+from app.ui.error_log import start_error_log
 from app.ui.main_window import MainWindow
 from app.ui.robot_model import RobotModel
 from app.ui.session_bridge import SessionBridge
 from app.ui.settings import Settings
 from app.ui.single_instance import SingleInstance
-from app.ui.user_folders import APP_NAME, ORGANISATION, data_folder
+from app.ui.user_folders import APP_NAME, ORGANISATION, data_folder, log_folder
 
 
 def simulator_url(state_dir: Path) -> str:
@@ -98,6 +99,7 @@ def run_gui(connect: str | None = None, lang: str | None = None) -> int:
     if not instance.claim():
         return _already_running(instance)
     instance.listen()  # before the window is built: a second start meanwhile waits for its answer
+    error_log = start_error_log(log_folder())
     context = build_context()
     window = build_window(context, connect)
     instance.show_on_request(window)
@@ -107,6 +109,8 @@ def run_gui(connect: str | None = None, lang: str | None = None) -> int:
     finally:
         context.session.close()
         instance.release()
+        if error_log is not None:
+            error_log.stop()
 
 
 def _already_running(instance: SingleInstance) -> int:

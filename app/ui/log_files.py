@@ -16,10 +16,13 @@ from datetime import datetime
 from pathlib import Path
 from typing import TextIO
 
-PREFIX = "traffic-"
+TRAFFIC = "traffic"
 SUFFIX = ".log"
-# Our files, and those of the earlier RotatingFileHandler (traffic.log, traffic.log.1 …), pruned alike.
-_OURS = re.compile(r"^traffic(-[0-9_-]+(\.part\d+)?)?\.log(\.\d+)?$")
+
+
+def _ours(kind: str) -> re.Pattern[str]:
+    """Our files of `kind`, and those of the earlier RotatingFileHandler (traffic.log, traffic.log.1 …)."""
+    return re.compile(rf"^{re.escape(kind)}(-[0-9_-]+(\.part\d+)?)?\.log(\.\d+)?$")
 
 
 class SessionLogFiles(logging.Handler):
@@ -36,13 +39,15 @@ class SessionLogFiles(logging.Handler):
         max_total_bytes: int,
         max_age_days: float,
         now: Callable[[], datetime] = datetime.now,
+        kind: str = TRAFFIC,
     ) -> None:
         super().__init__()
+        self._ours = _ours(kind)
         self._folder = folder
         self._max_bytes = max_bytes
         self._max_total = max_total_bytes
         self._max_age_s = max_age_days * 86_400
-        self._stem = f"{PREFIX}{now():%Y-%m-%d_%H-%M-%S}"
+        self._stem = f"{kind}-{now():%Y-%m-%d_%H-%M-%S}"
         self._part = 0
         folder.mkdir(parents=True, exist_ok=True)
         self._path, self._stream = self._open_next()
@@ -102,7 +107,7 @@ class SessionLogFiles(logging.Handler):
         """Delete files older than the age limit, then the oldest while the folder is over its size."""
         files = []
         for path in self._folder.iterdir():
-            if path == self._path or not _OURS.match(path.name):
+            if path == self._path or not self._ours.match(path.name):
                 continue
             try:
                 info = path.stat()
