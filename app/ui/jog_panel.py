@@ -24,6 +24,7 @@ from app.device.positions import JointPositions
 from app.device.protocol import JogDirection
 from app.device.session import SessionOptions
 from app.robot.kinematics.base import CartesianAxis, Pose
+from app.robot.kinematics.orientation import abc_from_matrix, matrix_from_abc
 from app.robot.kinematics.segment import Blocked, Obstacle, follow_line, line_path
 from app.ui import settings as keys
 from app.ui.context import StudioContext
@@ -463,7 +464,16 @@ class JogPanel(QWidget):
 
 def cartesian_step_pose(start: Pose, axis: CartesianAxis, amount: float) -> Pose:
     """The pose `amount` mm further along X/Y/Z, or with its angle A/B/C `amount` ° further, than `start`,
-    rounded as the G21 line carries it (three decimals), so that the host checks the line that is sent."""
+    rounded as the G21 line carries it (three decimals), so that the host checks the line that is sent.
+
+    A turned angle is written back through its rotation: 5° B+ at B 180° is B 175° with A and C turned half
+    round, A past 180° comes back from −180°, as the controller's angles go (B in [0°, 180°])."""
     field = axis.value.lower()
     moved = replace(start, **{field: getattr(start, field) + amount})
-    return Pose(*(round(value, TEACH_DECIMALS) for value in (*moved.as_tuple(), moved.d)))
+    if not axis.is_linear:
+        a, b, c = abc_from_matrix(matrix_from_abc(moved.a, moved.b, moved.c))
+        moved = replace(moved, a=a, b=b, c=c)
+    x, y, z, a, b, c, d = (round(value, TEACH_DECIMALS) for value in (*moved.as_tuple(), moved.d))
+    # −180.000 is the angle 180.000, written the way `normalize_deg` reads it
+    a, c = (180.0 if value == -180.0 else value for value in (a, c))
+    return Pose(x, y, z, a, b, c, d)

@@ -3,7 +3,9 @@ cannot follow the line."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator, Sequence
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -12,10 +14,14 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QVBoxLayout, QWidget
 
 from app.robot.kinematics.base import CartesianAxis, Pose
-from app.ui.jog_panel import JogPanel
+from app.robot.kinematics.orientation import axis_angle, matrix_from_abc
+from app.ui.jog_panel import JogPanel, cartesian_step_pose
 from app.widgets.jog_pad import JogKey, JogMode
 
 ON_LINE_MM = 0.5
+# From `JOGGED`, a 10° B turn run as one joint move drifts the TCP 0.27 mm, an A turn 0.017 mm (a C turn is
+# J6 alone either way); turned about the tool point a degree at a time, it stays within 5 µm.
+TURN_IN_PLACE_MM = 0.01
 
 
 @pytest.fixture
@@ -73,6 +79,12 @@ def _off_segment(point: np.ndarray, start: np.ndarray, end: np.ndarray) -> float
 
 def _xyz(pose: Pose) -> np.ndarray:
     return np.array([pose.x, pose.y, pose.z])
+
+
+def _turn(first: Pose, second: Pose) -> float:
+    """The angle (°) between the orientations of two poses."""
+    r0, r1 = matrix_from_abc(first.a, first.b, first.c), matrix_from_abc(second.a, second.b, second.c)
+    return math.degrees(axis_angle(r0.T @ r1)[1])
 
 
 def _lines(studio: MotionStudio) -> list[str]:
@@ -173,3 +185,88 @@ def test_a_turn_step_turns_the_tool_in_place(qtbot, studio) -> None:
     assert max(float(np.linalg.norm(p - _xyz(before))) for p in samples) <= ON_LINE_MM
     after = kinematics.fk(studio.controller.joints_deg)
     assert after.a == pytest.approx(before.a + 10.0, abs=0.01)
+
+
+JOGGED = (12.3, 8.7, -81.1, 5.4, -97.3, 3.3)  # where a few joint jogs left the arm: no round pose
+
+
+@pytest.mark.parametrize("axis", [CartesianAxis.A, CartesianAxis.B, CartesianAxis.C])
+def test_a_turn_step_from_a_jogged_pose_turns_the_tool_about_its_point(qtbot, studio, axis) -> None:
+    panel = _panel(qtbot, studio)
+    _stand_at(qtbot, studio, JOGGED)
+    _set_step(panel, 10.0)
+    kinematics = studio.context.robot.kinematics
+    before = kinematics.fk(studio.controller.joints_deg)
+    _click(qtbot, panel, JogKey(axis, +1))
+    qtbot.waitUntil(lambda: bool(_lines(studio)), timeout=3000)
+    # the host steps from its position readout (whole pulses), a few microns from the controller's own pose
+    readout = studio.session.positions.degrees(studio.context.robot.parameters)
+    target = cartesian_step_pose(kinematics.fk([float(d) for d in readout if d is not None]), axis, 10.0)
+    [sent] = _lines(studio)
+    assert sent == (
+        f"G21 X={target.x:.3f} Y={target.y:.3f} Z={target.z:.3f} "
+        f"A={target.a:.3f} B={target.b:.3f} C={target.c:.3f} D=0.000"
+    )
+    samples = []
+    studio.advance(0.01)
+    while not studio.controller.at_rest:
+        samples.append(_xyz(kinematics.fk(studio.controller.joints_deg)))
+        studio.advance(0.01)
+    assert len(samples) > 5
+    drift = max(float(np.linalg.norm(p - _xyz(before))) for p in samples)
+    assert drift <= TURN_IN_PLACE_MM
+    after = kinematics.fk(studio.controller.joints_deg)
+    assert _turn(after, target) == pytest.approx(0.0, abs=0.01)
+
+
+def test_a_b_step_at_the_tool_down_pose_sends_b_within_0_to_180(qtbot, studio) -> None:
+    panel = _panel(qtbot, studio)  # at the power-on pose: A 0, B 180, C 0
+    _set_step(panel, 5.0)
+    kinematics = studio.context.robot.kinematics
+    before = kinematics.fk(studio.controller.joints_deg)
+    assert before.b == pytest.approx(180.0)
+    _click(qtbot, panel, JogKey(CartesianAxis.B, +1))
+    qtbot.waitUntil(lambda: bool(_lines(studio)), timeout=3000)
+    # B 185 is B 175 with A and C turned half round: the same rotation, in the controller's ranges
+    assert _lines(studio) == ["G21 X=368.000 Y=0.000 Z=438.500 A=180.000 B=175.000 C=180.000 D=0.000"]
+    studio.advance_until_at_rest()
+    after = kinematics.fk(studio.controller.joints_deg)
+    assert _turn(after, replace(before, b=185.0)) == pytest.approx(0.0, abs=0.01)
+    assert _xyz(after) == pytest.approx(_xyz(before), abs=0.01)
+
+
+def test_an_a_step_past_180_sends_a_from_minus_180(qtbot, studio) -> None:
+    panel = _panel(qtbot, studio)
+    _stand_at(qtbot, studio, (0.0, 0.0, -90.0, 0.0, -90.0, -175.0))  # tool down, A 175
+    _set_step(panel, 10.0)
+    kinematics = studio.context.robot.kinematics
+    before = kinematics.fk(studio.controller.joints_deg)
+    assert before.a == pytest.approx(175.0)
+    _click(qtbot, panel, JogKey(CartesianAxis.A, +1))
+    qtbot.waitUntil(lambda: bool(_lines(studio)), timeout=3000)
+    assert _lines(studio) == ["G21 X=368.000 Y=0.000 Z=438.500 A=-175.000 B=180.000 C=0.000 D=0.000"]
+    studio.advance_until_at_rest()
+    after = kinematics.fk(studio.controller.joints_deg)
+    assert after.a == pytest.approx(-175.0, abs=0.01)
+    assert studio.controller.joints_deg[5] == pytest.approx(-185.0, abs=0.01)  # J6 turned on, not back
+
+
+@pytest.mark.parametrize(
+    ("start", "axis", "amount", "expected"),
+    [
+        (Pose(368.0, 0.0, 438.5, 0.0, 180.0, 0.0), CartesianAxis.B, 5.0, (180.0, 175.0, 180.0)),
+        (Pose(368.0, 0.0, 438.5, 30.0, 3.0, 20.0), CartesianAxis.B, -5.0, (-150.0, 2.0, -160.0)),
+        (Pose(368.0, 0.0, 438.5, 175.0, 150.0, 0.0), CartesianAxis.A, 10.0, (-175.0, 150.0, 0.0)),
+        (Pose(368.0, 0.0, 438.5, -175.0, 150.0, -178.0), CartesianAxis.C, -7.0, (-175.0, 150.0, 175.0)),
+        (Pose(368.0, 0.0, 438.5, 170.0, 150.0, 0.0), CartesianAxis.A, 10.0, (180.0, 150.0, 0.0)),
+        (Pose(368.0, 0.0, 438.5, -170.0, 150.0, 0.0), CartesianAxis.A, -10.0, (180.0, 150.0, 0.0)),
+        (Pose(368.0, 0.0, 438.5, -169.9996, 150.0, 0.0), CartesianAxis.A, -10.0, (180.0, 150.0, 0.0)),
+    ],
+)
+def test_a_turn_step_pose_is_the_rotation_in_the_controllers_ranges(start, axis, amount, expected) -> None:
+    moved = replace(start, **{axis.value.lower(): getattr(start, axis.value.lower()) + amount})
+    target = cartesian_step_pose(start, axis, amount)
+    assert (target.a, target.b, target.c) == pytest.approx(expected, abs=1e-9)
+    assert 0.0 <= target.b <= 180.0 and -180.0 < target.a <= 180.0 and -180.0 < target.c <= 180.0
+    assert _turn(target, moved) == pytest.approx(0.0, abs=1e-3)  # up to the three decimals
+    assert _xyz(target) == pytest.approx(_xyz(start))

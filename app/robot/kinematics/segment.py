@@ -19,7 +19,10 @@ from app.robot.kinematics.orientation import abc_from_matrix, axis_angle, matrix
 from app.robot.params.model import JointLimit
 
 LINE_POINTS_MAX = 2000  # a line is cut into at most this many steps, whatever its length
-TURN_STEP_DEG = 1.0  # a pure turn of the tool gets one point per degree
+TURN_STEP_DEG = 1.0  # the tool's orientation gets a point at least every degree of its turn
+# A line moving the TCP less than this is a pure turn: the G21 line carries three decimals, so a turn from an
+# unrounded start to its rounded target moves the TCP by up to √3 · 0.0005 mm, and that is no line to follow.
+PURE_TURN_MM = 1e-3
 
 
 @dataclass(frozen=True, slots=True)
@@ -37,19 +40,25 @@ class LinePath:
 
 
 def line_path(start: Pose, target: Pose, unit_mm: float) -> LinePath:
-    """Poses every `unit_mm` on the straight line from `start` to `target`, the orientation turning evenly
-    about one axis (the short way); a pure turn (the TCP stays) gets one point per `TURN_STEP_DEG`. At most
+    """Poses on the straight line from `start` to `target`, the orientation turning evenly about one axis
+    (the short way), at least every `unit_mm` along the line and every `TURN_STEP_DEG` of the turn, so that
+    a line that both moves and turns is sampled finely enough for both. A line moving the TCP less than
+    `PURE_TURN_MM` is a pure turn (the TCP stays, its path coordinate is degrees). At most
     `LINE_POINTS_MAX` steps; D is the target's all along."""
     p0 = np.array([start.x, start.y, start.z])
     p1 = np.array([target.x, target.y, target.z])
     r0 = matrix_from_abc(start.a, start.b, start.c)
     k, angle = axis_angle(r0.T @ matrix_from_abc(target.a, target.b, target.c))
     length = float(np.linalg.norm(p1 - p0))
-    turn = length <= 1e-9
-    extent = math.degrees(angle) if turn else length
+    turn_deg = math.degrees(angle)
+    turn = length < PURE_TURN_MM
+    extent = turn_deg if turn else length
     if extent <= 1e-9:
         return LinePath((start, start), (0.0, 0.0), turn)
-    count = min(max(math.ceil(extent / (TURN_STEP_DEG if turn else unit_mm)), 1), LINE_POINTS_MAX)
+    steps = math.ceil(turn_deg / TURN_STEP_DEG)
+    if not turn:
+        steps = max(steps, math.ceil(length / unit_mm))
+    count = min(max(steps, 1), LINE_POINTS_MAX)
     poses = [start]
     for i in range(1, count + 1):
         f = i / count

@@ -49,10 +49,56 @@ def test_a_line_has_a_point_every_unit_on_the_straight_segment() -> None:
 def test_the_orientation_turns_evenly_about_one_axis_along_the_line() -> None:
     start = Pose(300.0, 0.0, 400.0, 0.0, 180.0, 0.0)
     target = Pose(300.0, 0.0, 420.0, 30.0, 150.0, 10.0)
-    path = line_path(start, target, 1.0)
+    path = line_path(start, target, 2.0)  # 20 mm in 10 steps, turning 35.9° in those 10
+    assert _turn_deg(start, target) == pytest.approx(35.93, abs=0.01)
     steps = [_turn_deg(a, b) for a, b in zip(path.poses, path.poses[1:], strict=False)]
-    assert steps == pytest.approx([_turn_deg(start, target) / 20.0] * 20, abs=1e-6)
+    assert len(steps) == 36  # the turn, not the length, sets the count: a point every degree
+    assert steps == pytest.approx([_turn_deg(start, target) / 36.0] * 36, abs=1e-6)
     assert _turn_deg(path.poses[-1], target) == pytest.approx(0.0, abs=1e-6)
+    assert path.lengths == pytest.approx([20.0 * i / 36 for i in range(37)])  # still mm along the line
+    assert not path.turn
+
+
+def test_a_line_that_moves_and_turns_is_sampled_finely_enough_for_both() -> None:
+    start = Pose(300.0, 0.0, 400.0, 0.0, 180.0, 0.0)
+    target = Pose(300.0, 0.0, 420.0, 30.0, 150.0, 10.0)  # 20 mm, 35.9°
+    for unit, count in ((1.0, 36), (0.5, 40), (0.25, 80)):
+        path = line_path(start, target, unit)
+        assert len(path.poses) == count + 1
+        pairs = list(zip(path.poses, path.poses[1:], strict=False))
+        assert max(_turn_deg(a, b) for a, b in pairs) <= 1.0 + 1e-9
+        assert max(float(np.linalg.norm(_xyz(b) - _xyz(a))) for a, b in pairs) <= unit + 1e-9
+
+
+@pytest.mark.parametrize("angle", ["a", "b", "c"])
+def test_a_turn_to_a_rounded_target_from_an_unrounded_start_is_sampled_every_degree(angle: str) -> None:
+    # the jog pad's step from where a jog left the arm: the G21 line rounds the target to three decimals,
+    # the start is the arm's own pose, so the TCP "moves" by a fraction of a micrometre
+    start = Pose(300.36373774129146, 75.4736637779472, 520.9686885917588,
+                 40.0432779107131, 158.4324665877002, 29.873561063925266)  # fmt: skip
+    moved = replace(start, **{angle: getattr(start, angle) + 10.0})
+    target = Pose(*(round(v, 3) for v in moved.as_tuple()))
+    assert 0.0 < float(np.linalg.norm(_xyz(target) - _xyz(start))) < 1e-3
+    path = line_path(start, target, 1.0)
+    assert path.turn
+    turn = _turn_deg(start, target)
+    assert turn == pytest.approx(10.0, abs=2e-3)  # the rounding may take it just past 10°: 11 steps
+    count = math.ceil(turn)
+    assert len(path.poses) == count + 1
+    assert path.lengths == pytest.approx([turn * i / count for i in range(count + 1)])  # degrees of the turn
+    steps = [_turn_deg(a, b) for a, b in zip(path.poses, path.poses[1:], strict=False)]
+    assert steps == pytest.approx([turn / count] * count, abs=1e-6)
+    assert max(steps) <= 1.0
+    assert all(float(np.linalg.norm(_xyz(pose) - _xyz(start))) < 1e-3 for pose in path.poses)
+
+
+def test_a_turn_moving_the_tcp_a_micrometre_or_more_is_a_line_sampled_every_degree() -> None:
+    start = Pose(300.0, 0.0, 400.0, 0.0, 170.0, 0.0)
+    target = replace(start, x=start.x + 0.002, b=180.0)
+    path = line_path(start, target, 1.0)
+    assert not path.turn
+    assert len(path.poses) == 11  # every degree of the turn, though the line is far shorter than a unit
+    assert path.extent == pytest.approx(0.002)
 
 
 def test_a_pure_turn_keeps_the_tcp_and_has_a_point_per_degree() -> None:
