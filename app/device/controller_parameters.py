@@ -16,7 +16,6 @@ from app.device import conventions, protocol
 from app.device.events import JobKind
 from app.device.file_transfer import read_slot
 from app.device.jobs import Job, JobFailed
-from app.device.link import Origin
 from app.device.messages import Message, Mode, Unknown
 from app.device.protocol import Slot
 from app.findings import Text
@@ -62,7 +61,9 @@ def _read_parameters(session: Session, job: Job) -> ControllerParameters:
                 f"控制器处于 {mode.name} 模式：只有在空闲模式下才能读取参数文件（请先切换到空闲模式再重试）",
             )
         )
-    body = read_slot(session, job, Slot.parameters(), conventions.PARAMETER_READ_MAX_BYTES)
+    # Read twice: a byte lost or changed on the line can turn a file that passes every check into one
+    # with other values (`_j1pul=320000` read as `32000`).
+    body = read_slot(session, job, Slot.parameters(), conventions.PARAMETER_READ_MAX_BYTES, twice=True)
     if not body.strip():
         raise JobFailed(
             Text(
@@ -90,11 +91,16 @@ def read_firmware(session: Session) -> Job:
 def _read_firmware(session: Session, job: Job) -> str | None:
     if session.mode is not Mode.DEBUG:
         return None
-    link = session.require_link()
-    mark = session.log.mark()
-    link.send(protocol.copyright(), Origin.SYSTEM)
-    reply = session.wait_for(job, _is_firmware_line, mark, conventions.FIRMWARE_TIMEOUT_S)
-    return reply.text.strip() if isinstance(reply, Unknown) else None
+    try:
+        reply = session.send_and_await(
+            job, protocol.copyright(), Unknown, conventions.FIRMWARE_TIMEOUT_S, NO_FIRMWARE, _is_firmware_line
+        )
+    except JobFailed:
+        return None  # not every firmware answers it: the line stays "not known"
+    return reply.text.strip()
+
+
+NO_FIRMWARE = Text("no answer to G09 COPYRIGHT", "G09 COPYRIGHT 没有应答")
 
 
 def _is_firmware_line(message: Message) -> bool:

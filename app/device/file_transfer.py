@@ -93,11 +93,26 @@ def read_back(session: Session, slot: Slot, n: int, *, leave_file_mode: bool = T
     return session.submit(JobKind.READ_BACK, lambda job: read_slot(session, job, slot, n, leave_file_mode))
 
 
-def read_slot(session: Session, job: Job, slot: Slot, n: int, leave_file_mode: bool = True) -> bytes:
-    """Inside a job: file mode, up to `n` bytes of `slot`, then idle again (unless told otherwise)."""
+def read_slot(
+    session: Session, job: Job, slot: Slot, n: int, leave_file_mode: bool = True, *, twice: bool = False
+) -> bytes:
+    """Inside a job: file mode, up to `n` bytes of `slot`, then idle again (unless told otherwise). `twice`:
+    read it a second time and fail where the two differ (a byte lost or changed on the line)."""
     change_mode(session, job, Mode.FILE)
     try:
-        return _read(session, job, slot, n)
+        body = _read(session, job, slot, n)
+        if twice:
+            again = _read(session, job, slot, n)
+            if again != body:
+                raise JobFailed(
+                    Text(
+                        f"two reads of {slot} differ ({len(body)} and {len(again)} bytes): the line is "
+                        "disturbed (cable, shield, baud rate); retry",
+                        f"两次读取 {slot} 的结果不同（{len(body)} 与 {len(again)} 字节）：通信线路受到干扰"
+                        "（串口线、屏蔽、波特率）；请重试",
+                    )
+                )
+        return body
     finally:
         if leave_file_mode:
             _leave_file_mode(session)

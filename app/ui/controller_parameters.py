@@ -7,8 +7,9 @@ from __future__ import annotations
 
 from enum import Enum, auto
 from pathlib import Path
+from typing import cast
 
-from PySide6.QtCore import QObject, Signal, Slot
+from PySide6.QtCore import QObject, Qt, Signal, Slot
 from PySide6.QtWidgets import QAbstractButton, QFileDialog, QMessageBox, QWidget
 
 from app.device.controller_parameters import ControllerParameters, read_firmware, read_parameters
@@ -50,6 +51,10 @@ class ControllerParameterReader(QObject):
         self._firmware_job: Job | None = None
         self._firmware_asked = False  # on this connection
         self.firmware: str | None = None
+        # Whether the parameters in use were established for the present connection (read from it, or
+        # chosen by the technician since it began): another controller's must not pass for this one's.
+        self.confirmed = False
+        self._reason = ""  # why the last read failed, to ask again
         self.received = 0  # bytes of the file received so far, while reading
         self.choice_dialog: QMessageBox | None = None
         self._buttons: dict[object, ParameterChoice] = {}
@@ -65,6 +70,10 @@ class ControllerParameterReader(QObject):
     @property
     def reading(self) -> bool:
         return self._read_job is not None
+
+    @property
+    def connected(self) -> bool:
+        return self._state.is_open
 
     # --- reading from the controller -------------------------------------------------------------
     @Slot()
@@ -84,6 +93,7 @@ class ControllerParameterReader(QObject):
             # A new connection may be another controller: its own file, and its own firmware.
             self.firmware = None
             self._firmware_asked = False
+            self.confirmed = False
             self._read_job = None
             self.read()
         elif not event.state.is_open:
@@ -110,6 +120,7 @@ class ControllerParameterReader(QObject):
             if event.ok:
                 result: ControllerParameters = job.result(0)
                 source = ParameterSource(ParameterOrigin.CONTROLLER, read_at=result.read_at)
+                self.confirmed = True
                 self._context.robot.set_parameters(result.parameters, source)
             elif event.kind is JobKind.READ_PARAMETERS and self._context.session.state.is_open:
                 self.offer_choice(event.error.pick(message_language()))
@@ -121,10 +132,13 @@ class ControllerParameterReader(QObject):
 
     # --- the technician's choice -----------------------------------------------------------------
     def offer_choice(self, reason: str) -> None:
-        """A window-modal question that does not block: the answer arrives in `apply_choice`."""
+        """A question that leaves the window usable (bring the controller to idle, then Retry) and blocks
+        nothing: the answer arrives in `apply_choice`. Esc does not answer it: Esc is the emergency stop."""
         self._close_choice()
+        self._reason = reason
         box = QMessageBox(QMessageBox.Icon.Warning, self.tr("Parameters not read"), "", parent=self._parent)
         box.setObjectName("parameter_choice")
+        box.setWindowModality(Qt.WindowModality.NonModal)
         box.setText(
             self.tr("No usable parameter file: {reason}").format(reason=reason)
         )
@@ -139,14 +153,16 @@ class ControllerParameterReader(QObject):
         self._buttons = {
             box.addButton(self.tr("Retry"), role.AcceptRole): ParameterChoice.RETRY,
             box.addButton(self.tr("Open a file…"), role.ActionRole): ParameterChoice.OPEN_FILE,
-            box.addButton(self.tr("Use the vendor's example"), role.RejectRole): ParameterChoice.USE_EXAMPLE,
+            box.addButton(self.tr("Use the vendor's example"), role.ActionRole): ParameterChoice.USE_EXAMPLE,
         }
         retry = self.choice_button(ParameterChoice.RETRY)
         retry.setEnabled(self._context.session.state.is_open)
         box.setDefaultButton(retry)  # type: ignore[arg-type]
+        # No escape button: Esc must never pick an option (with two action buttons Qt finds none).
+        box.setEscapeButton(cast(QAbstractButton, None))
         box.buttonClicked.connect(self._on_choice_clicked)
         self.choice_dialog = box
-        box.open()
+        box.show()
 
     def choice_button(self, choice: ParameterChoice) -> QAbstractButton:
         """The dialog's button for `choice` (for tests and screenshots)."""
@@ -174,6 +190,7 @@ class ControllerParameterReader(QObject):
             case ParameterChoice.OPEN_FILE:
                 self.open_file()
             case ParameterChoice.USE_EXAMPLE:
+                self.confirmed = True  # chosen for this connection, and named in amber all the same
                 self._context.robot.set_parameters(vendor_parameters(), ParameterSource.example())
 
     # --- a file from disk ------------------------------------------------------------------------
@@ -192,6 +209,8 @@ class ControllerParameterReader(QObject):
         """Use a Parameter.ini from disk (read and checked on a worker thread)."""
         path = path if path is not None else self.choose_file()
         if path is None or self._file.busy:
+            if path is None and self._context.session.state.is_open and not self.confirmed and self._reason:
+                self.offer_choice(self._reason)  # still no usable file for this controller: ask again
             return
         self._file_path = path
         self._file.start(lambda: load_parameter_file(path))
@@ -202,6 +221,7 @@ class ControllerParameterReader(QObject):
         assert path is not None
         error = outcome.error
         if error is None:
+            self.confirmed = True
             self._context.robot.set_parameters(outcome.value, ParameterSource(ParameterOrigin.FILE, path))
             return
         detail = error.text.pick(message_language()) if isinstance(error, UnusableParameters) else str(error)

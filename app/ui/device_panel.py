@@ -18,6 +18,7 @@ from PySide6.QtWidgets import (
 from app.device.emergency_stop import EStopPart
 from app.device.events import JobFinished, SessionState, StateChanged
 from app.device.messages import Mode
+from app.device.position_trust import PositionTrust
 from app.ui.context import StudioContext
 from app.ui.mode_rules import (
     PanelSituation,
@@ -189,10 +190,12 @@ class DevicePanel(QWidget):
     def confirm_motion(self, mode: Mode) -> Answer:
         """Asks before a mode that moves the arm by itself; tests replace it on the instance."""
         degrees = self._session.positions.degrees(self._context.robot.parameters)
-        return ask(self, motion_question(mode, degrees, self.known_run_program))
+        not_homed = self._session.position_trust is PositionTrust.NOT_HOMED
+        return ask(self, motion_question(mode, degrees, self.known_run_program, not_homed))
 
     def _motion_wanted(self, mode: Mode) -> bool:
-        if not self._unasked.needs_asking(mode):
+        not_homed = self._session.position_trust is PositionTrust.NOT_HOMED and mode is not Mode.HOMING
+        if not self._unasked.needs_asking(mode) and not not_homed:  # not homed: asked every time
             return True
         connection = self._unasked.connection
         answer = self.confirm_motion(mode)

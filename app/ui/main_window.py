@@ -6,6 +6,7 @@ from __future__ import annotations
 from PySide6.QtCore import QByteArray, Qt, Slot
 from PySide6.QtGui import QAction, QCloseEvent, QKeySequence
 from PySide6.QtWidgets import (
+    QApplication,
     QDockWidget,
     QLabel,
     QMainWindow,
@@ -26,6 +27,7 @@ from app.ui.console_panel import ConsolePanel
 from app.ui.context import StudioContext
 from app.ui.controller_parameters import ControllerParameterReader
 from app.ui.device_panel import DevicePanel
+from app.ui.escape_stop import EscapeStop
 from app.ui.jog_panel import JogPanel
 from app.ui.language import message_language
 from app.ui.parameter_source_label import ParameterSourceLabel
@@ -158,8 +160,14 @@ class MainWindow(QMainWindow):
 
         controller = bar.addMenu(self.tr("C&ontroller"))
         self.estop_action = self._action(self.tr("&Emergency stop"), self.device_panel.emergency_stop, "Esc")
-        # Esc stops the arm wherever the focus is inside the application.
+        # Esc stops the arm wherever the focus is inside the application, also while a question is open.
         self.estop_action.setShortcutContext(Qt.ShortcutContext.ApplicationShortcut)
+        self._escape_stop = EscapeStop(
+            self.device_panel.emergency_stop, lambda: self._context.session.state.is_open, self
+        )
+        application = QApplication.instance()
+        if application is not None:
+            application.installEventFilter(self._escape_stop)
         controller.addAction(self.estop_action)
         controller.addSeparator()
         for index, mode in enumerate(Mode, start=1):

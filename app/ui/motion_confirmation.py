@@ -63,17 +63,38 @@ def _what_moves(mode: Mode, degrees: Sequence[float | None], run_program: str | 
     raise ValueError(f"{mode} does not move the arm by itself")
 
 
-def motion_question(mode: Mode, degrees: Sequence[float | None], run_program: str | None) -> MotionQuestion:
-    """What will move, for a mode of MOVING_MODES: `degrees` are J1…J6 now (None: not reported),
-    `run_program` the name of the program in T_0 where known."""
-    stop = QCoreApplication.translate(
-        "MotionConfirmation", "Once it moves, Esc or the red EMERGENCY STOP button stops the arm."
+def _not_homed() -> str:
+    return QCoreApplication.translate(
+        "MotionConfirmation",
+        "Warning: the positions are not homed (the controller was soft-reset and its counters restarted "
+        "wherever the arm stood): the angles it drives to are not where they should be. Run homing first.",
     )
+
+
+def motion_question(
+    mode: Mode, degrees: Sequence[float | None], run_program: str | None, not_homed: bool = False
+) -> MotionQuestion:
+    """What will move, for a mode of MOVING_MODES: `degrees` are J1…J6 now (None: not reported),
+    `run_program` the name of the program in T_0 where known; `not_homed` after a soft reset."""
+    if mode is Mode.RESET:
+        stop = QCoreApplication.translate(
+            "MotionConfirmation",
+            "The vendor documents no stop of reset mode: Esc or the red EMERGENCY STOP button sends the "
+            "stops, and only a soft reset (0x18, where enabled) or the controller's own emergency stop is "
+            "sure to end it.",
+        )
+    else:
+        stop = QCoreApplication.translate(
+            "MotionConfirmation", "Once it moves, Esc or the red EMERGENCY STOP button stops the arm."
+        )
     path = QCoreApplication.translate("MotionConfirmation", "Is the arm's whole path clear?")
     title = QCoreApplication.translate("MotionConfirmation", "{mode} mode: the arm will move").format(
         mode=mode_name(mode)
     )
-    return MotionQuestion(mode, title, "\n\n".join((_what_moves(mode, degrees, run_program), stop, path)))
+    parts = [_what_moves(mode, degrees, run_program), stop, path]
+    if not_homed and mode is not Mode.HOMING:
+        parts.insert(0, _not_homed())
+    return MotionQuestion(mode, title, "\n\n".join(parts))
 
 
 def ask(parent: QWidget, question: MotionQuestion) -> Answer:

@@ -30,31 +30,33 @@ class ParameterSourceLabel(QLabel):
     @Slot()
     def refresh(self) -> None:
         source = self._robot.source
-        warn = False
-        if self._reader.reading:
-            text = self.tr("Parameters: reading from the controller… {count} bytes").format(
-                count=self._reader.received
-            )
-            where = text
-        elif source.origin is ParameterOrigin.CONTROLLER:
+        reader = self._reader
+        warn = source.origin is ParameterOrigin.EXAMPLE
+        if source.origin is ParameterOrigin.CONTROLLER:
             read_at = time.strftime("%H:%M:%S", time.localtime(source.read_at or 0.0))
-            text = self.tr("Parameters: controller (read {time})").format(time=read_at)
+            what = self.tr("controller (read {time})").format(time=read_at)
             where = self.tr("The connected controller's own parameter file, read at {time}")
             where = where.format(time=read_at)
         elif source.origin is ParameterOrigin.FILE and source.path is not None:
-            text = self.tr("Parameters: file {name}").format(name=source.path.name)
+            what = self.tr("file {name}").format(name=source.path.name)
             where = self.tr("Parameter file {path}").format(path=str(source.path))
         else:
-            text = self.tr("Parameters: vendor example, not this controller's")
+            what = self.tr("vendor example, not this controller's")
             where = self.tr(
                 "The vendor's example Parameter.ini shipped with RobotAnno Studio: degrees, soft limits and "
                 "kinematics may not be this arm's."
             )
+        if reader.reading:
+            what = self.tr("reading from the controller… {count} bytes").format(count=reader.received)
+            warn = not reader.confirmed
+        elif reader.connected and not reader.confirmed and not warn:
+            # Read from, or chosen for, an earlier connection: perhaps another controller's.
+            what = self.tr("not confirmed for this controller ({what})").format(what=what)
             warn = True
-        firmware = self._reader.firmware
+        firmware = reader.firmware
         firmware_text = (
             self.tr("Firmware: {line}").format(line=firmware) if firmware else self.tr("Firmware: not known")
         )
-        self.setText(text)
+        self.setText(self.tr("Parameters: {what}").format(what=what))
         self.setToolTip(f"{where}\n{firmware_text}")
         self.setStyleSheet(AMBER if warn else "")

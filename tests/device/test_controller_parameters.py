@@ -98,3 +98,25 @@ def test_firmware_is_not_asked_while_a_program_runs(tmp_path) -> None:
         assert sim.controller.mode is Mode.RUN
     finally:
         sim.session.close()
+
+
+def test_two_reads_that_differ_are_refused(tmp_path, monkeypatch) -> None:
+    # A line that loses a byte of the second read (as noise would): the file is not taken.
+    doc = parameter_file({})
+    sim = connected_session(sim_url(sim_state(tmp_path, doc.body_bytes())))
+    try:
+        flash = sim.controller._files._flash
+        reads = []
+
+        def read_body(slot):
+            body = doc.body_bytes()
+            reads.append(slot)
+            return body if len(reads) == 1 else body.replace(b"320000", b"32000", 1)
+
+        monkeypatch.setattr(flash, "read_body", read_body)
+        with pytest.raises(JobFailed, match="two reads of INI differ"):
+            read_parameters(sim.session).result(10)
+        assert len(reads) == 2
+        assert wait_until(lambda: sim.controller.mode is Mode.IDLE)  # file mode left all the same
+    finally:
+        sim.session.close()

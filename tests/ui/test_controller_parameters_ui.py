@@ -6,6 +6,9 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
+from PySide6.QtCore import Qt
+from PySide6.QtTest import QTest
+from PySide6.QtWidgets import QApplication
 from sim_state import parameter_file, sim_state, sim_url
 from studio_fixtures import close_window, open_window
 
@@ -161,3 +164,44 @@ def test_a_program_running_at_connect_is_not_stopped_for_it(qtbot, window, tcp_c
     assert window.context.robot.source.origin is ParameterOrigin.EXAMPLE
     reader.choice_button(ParameterChoice.USE_EXAMPLE).click()
     assert reader.choice_dialog is None
+
+
+def test_another_controller_does_not_pass_for_the_one_read_before(
+    qtbot, window, tmp_path, tcp_controller
+) -> None:
+    body = parameter_file(OWN).body_bytes()
+    _connect(qtbot, window, sim_url(sim_state(tmp_path / "first", body)))
+    _wait_read(qtbot, window)
+    window.connection.disconnect()
+    qtbot.waitUntil(lambda: not window.context.session.state.is_open, timeout=5000)
+    controller, url = tcp_controller
+    controller.receive(b"\x13")  # the second controller runs a program: its file cannot be read
+    _connect(qtbot, window, url)
+    reader = window.parameter_reader
+    qtbot.waitUntil(lambda: reader.choice_dialog is not None, timeout=10_000)
+    label = window.parameter_source
+    assert label.text().startswith("Parameters: not confirmed for this controller (controller (read ")
+    assert "#b26a00" in label.styleSheet()
+
+
+def test_the_choice_leaves_the_window_usable_and_esc_picks_nothing(qtbot, window, tmp_path) -> None:
+    _connect(qtbot, window, sim_url(sim_state(tmp_path / "sim", b"")))
+    reader = window.parameter_reader
+    qtbot.waitUntil(lambda: reader.choice_dialog is not None, timeout=10_000)
+    assert QApplication.activeModalWidget() is None  # the technician can bring the controller to idle
+    box = reader.choice_dialog
+    QTest.keyClick(box, Qt.Key.Key_Escape)
+    assert reader.choice_dialog is box and box.isVisible()  # Esc answered nothing
+    assert window.context.robot.source.origin is ParameterOrigin.EXAMPLE
+
+
+def test_a_cancelled_file_dialog_asks_again(qtbot, window, tmp_path) -> None:
+    _connect(qtbot, window, sim_url(sim_state(tmp_path / "sim", b"")))
+    reader = window.parameter_reader
+    qtbot.waitUntil(lambda: reader.choice_dialog is not None, timeout=10_000)
+    reader.choose_file = lambda: None
+    reader.choice_button(ParameterChoice.OPEN_FILE).click()
+    assert reader.choice_dialog is not None  # still no usable file for this controller: asked again
+    assert "no parameter file" in reader.choice_dialog.text()
+    reader.choice_button(ParameterChoice.USE_EXAMPLE).click()
+    assert reader.choice_dialog is None and reader.confirmed

@@ -14,6 +14,7 @@ from studio_fixtures import close_window, connect_sim, open_window
 from app.device.events import SessionState
 from app.device.link import Direction
 from app.device.messages import Mode
+from app.device.position_trust import PositionTrust
 from app.ui.main_window import MainWindow
 from app.ui.motion_confirmation import MOVING_MODES, Answer, ConnectionMemory, motion_question
 
@@ -214,3 +215,24 @@ def test_the_memory_lasts_while_the_link_is_open() -> None:
     assert not memory.needs_asking(Mode.RUN)
     memory.note_state(SessionState.LOST)
     assert memory.needs_asking(Mode.RUN)
+
+
+def test_not_homed_warns_and_reset_names_its_missing_stop() -> None:
+    run = motion_question(Mode.RUN, (None,) * 6, None, not_homed=True).text
+    assert run.startswith("Warning: the positions are not homed") and "Run homing first" in run
+    assert "not homed" not in motion_question(Mode.HOMING, (None,) * 6, None, not_homed=True).text
+    assert "not homed" not in motion_question(Mode.RUN, (None,) * 6, None).text
+    reset = motion_question(Mode.RESET, (None,) * 6, None).text
+    assert "no stop of reset mode" in reset and "0x18" in reset
+
+
+def test_not_homed_is_asked_every_time_whatever_was_answered(qtbot, window: MainWindow, tmp_path) -> None:
+    connect_sim(qtbot, window, tmp_path)
+    answers = _answer(window, Answer.YES_UNTIL_DISCONNECT)
+    _reach(qtbot, window, Mode.RUN)
+    _reach(qtbot, window, Mode.IDLE)
+    window.device_panel.emergency_stop()  # the vendor's file has _flagSoftRst=1: 0x18, counters restart
+    qtbot.waitUntil(lambda: window.context.session.position_trust is PositionTrust.NOT_HOMED, timeout=5000)
+    qtbot.waitUntil(lambda: _settled(window, Mode.IDLE), timeout=10000)
+    _reach(qtbot, window, Mode.RUN)
+    assert answers.asked == [Mode.RUN, Mode.RUN]  # "don't ask again" does not cover an arm not homed
