@@ -35,7 +35,7 @@ from PySide6.QtWidgets import (
 
 from app.device.events import StateChanged
 from app.device.link import Traffic
-from app.device.messages import ControlByte
+from app.device.messages import ControlByte, Mode
 from app.device.traffic_format import RowFormatter, TrafficSplitter
 from app.robot.params.atomic_file import write_atomic
 from app.ui.context import StudioContext
@@ -54,6 +54,8 @@ CONTROL_PREFIX = "!"
 _CONTROL_VALUE = re.compile(r"0X([0-9A-F]{1,2})")
 # Hold-jogs and swings run until a stop line: from the console nothing would stop them at a soft limit.
 _HOLD_MOTION = re.compile(r"(J[1-6][+\-<>]|T[XYZABC][+\-])", re.IGNORECASE)
+# Mode bytes that start motion by themselves (reset, run, homing; also run's and homing's continue).
+_MOVING_BYTES = frozenset({ControlByte.HOMING, ControlByte.RUN, ControlByte.RESET})
 _log = logging.getLogger(__name__)
 
 
@@ -299,6 +301,11 @@ class ConsolePanel(QWidget):
             self._say(self.tr("The traffic log cannot be written: {error}").format(error=exc), error=True)
 
     # --- public -----------------------------------------------------------------------------------
+    def confirm_motion(self, mode: Mode) -> bool:
+        """Whether a raw mode byte that moves the arm (homing, run, reset) may go out. The main window
+        puts the device panel's question here; alone, the console sends none of them."""
+        return False
+
     def focus_command_line(self) -> None:
         self.command.setFocus(Qt.FocusReason.ShortcutFocusReason)
         self.command.selectAll()
@@ -322,6 +329,10 @@ class ConsolePanel(QWidget):
             refusal = self._context.robot.guard.check_line(command.text, joints)
             if refusal is not None:
                 return self._refuse(refusal.message.pick(message_language()))
+        moving = isinstance(command, ControlCommand) and command.byte in _MOVING_BYTES
+        if moving and not self.confirm_motion(Mode(command.byte)):
+            message = self.tr("Not sent: {line} moves the arm and was not confirmed")
+            return self._refuse(message.format(line=text.strip()))
         try:
             if isinstance(command, ControlCommand):
                 ticket = session.send_control(command.byte)

@@ -193,20 +193,24 @@ class DevicePanel(QWidget):
         not_homed = self._session.position_trust is PositionTrust.NOT_HOMED
         return ask(self, motion_question(mode, degrees, self.known_run_program, not_homed))
 
-    def _motion_wanted(self, mode: Mode) -> bool:
+    def motion_confirmed(self, mode: Mode) -> bool:
+        """Whether the technician wants `mode`'s motion (asked unless answered "don't ask again" on this
+        connection; always while not homed). Also for the console's raw mode bytes."""
         not_homed = self._session.position_trust is PositionTrust.NOT_HOMED and mode is not Mode.HOMING
         if not self._unasked.needs_asking(mode) and not not_homed:  # not homed: asked every time
             return True
         connection = self._unasked.connection
         answer = self.confirm_motion(mode)
-        # The dialog runs its own event loop: the link may have closed, or the mode changed, meanwhile.
+        # The dialog runs its own event loop: the link may have closed meanwhile.
         if answer is Answer.CANCEL or connection != self._unasked.connection:
-            return False
-        if mode_switch(self._situation(), mode) is not None:
             return False
         if answer is Answer.YES_UNTIL_DISCONNECT:
             self._unasked.remember(mode)
         return True
+
+    def _motion_wanted(self, mode: Mode) -> bool:
+        # The dialog runs its own event loop: the mode may have changed meanwhile.
+        return self.motion_confirmed(mode) and mode_switch(self._situation(), mode) is None
 
     def _servo(self, on: bool) -> None:
         self._session.servo(on)

@@ -75,6 +75,7 @@ class MainWindow(QMainWindow):
         self._add_dock(self.tr("Speed"), "speed_dock", self.speed_panel, right)
         self._add_dock(self.tr("Safety"), "safety_dock", self.safety_panel, right)
         self.console = ConsolePanel(context, self)
+        self.console.confirm_motion = self.device_panel.motion_confirmed  # !RUN asks as the Run button does
         bottom = Qt.DockWidgetArea.BottomDockWidgetArea
         self._add_dock(self.tr("Console"), "console_dock", self.console, bottom)
         self.tabifyDockWidget(self.docks["speed_dock"], self.docks["safety_dock"])

@@ -236,3 +236,17 @@ def test_not_homed_is_asked_every_time_whatever_was_answered(qtbot, window: Main
     qtbot.waitUntil(lambda: _settled(window, Mode.IDLE), timeout=10000)
     _reach(qtbot, window, Mode.RUN)
     assert answers.asked == [Mode.RUN, Mode.RUN]  # "don't ask again" does not cover an arm not homed
+
+
+def test_the_consoles_raw_mode_bytes_ask_too(qtbot, window: MainWindow, tmp_path, sent) -> None:
+    connect_sim(qtbot, window, tmp_path)
+    answers = _answer(window, Answer.CANCEL)
+    console = window.console
+    assert not console.send_command("!RESET")
+    assert not console.send_command("!0x13")
+    assert "not confirmed" in console.message.text()
+    assert answers.asked == [Mode.RESET, Mode.RUN]
+    assert console.send_command("!DEBUG")  # moves nothing: not asked
+    assert answers.asked == [Mode.RESET, Mode.RUN]
+    _reach(qtbot, window, Mode.DEBUG)
+    assert b"\x15" not in sent and b"\x13" not in sent
