@@ -142,6 +142,10 @@
         <translation>{line} 会一直运动到被停止，而控制器的软限位已关闭：请使用点动面板</translation>
     </message>
     <message>
+        <source>Not sent: {line} moves the arm and was not confirmed</source>
+        <translation>未发送：{line} 会使机械臂运动，且未得到确认</translation>
+    </message>
+    <message>
         <source>Not sent: {reason}</source>
         <translation>未发送：{reason}</translation>
     </message>
@@ -707,6 +711,10 @@ Controller firmware: {firmware}</source>
 控制器固件：{firmware}</translation>
     </message>
     <message>
+        <source>Internal error in {where}: {error}. The application goes on; the details are logged.</source>
+        <translation>{where} 内部错误：{error}。程序继续运行；详细信息已写入日志。</translation>
+    </message>
+    <message>
         <source>Connecting</source>
         <translation>连接</translation>
     </message>
@@ -848,6 +856,14 @@ Controller firmware: {firmware}</source>
         <translation>回零将执行回零文件 oq：机械臂按该文件运动，结束后自动进入空闲模式。</translation>
     </message>
     <message>
+        <source>Warning: the positions are not homed (the controller was soft-reset and its counters restarted wherever the arm stood): the angles it drives to are not where they should be. Run homing first.</source>
+        <translation>警告：位置未回零（控制器已软复位，无论机械臂停在何处，计数器都已重新开始）：它将运动到的角度并不是应有的位置。请先执行回零。</translation>
+    </message>
+    <message>
+        <source>The vendor documents no stop of reset mode: Esc or the red EMERGENCY STOP button sends the stops, and only a soft reset (0x18, where enabled) or the controller&apos;s own emergency stop is sure to end it.</source>
+        <translation>厂家没有说明复位模式的停止方式：按 Esc 或红色“急停”按钮会发送停止指令，但只有软复位（0x18，已启用时）或控制器自身的急停才能确保结束复位。</translation>
+    </message>
+    <message>
         <source>Once it moves, Esc or the red EMERGENCY STOP button stops the arm.</source>
         <translation>运动开始后，按 Esc 或红色“急停”按钮可停止机械臂。</translation>
     </message>
@@ -867,32 +883,36 @@ Controller firmware: {firmware}</source>
 <context>
     <name>ParameterSourceLabel</name>
     <message>
-        <source>Parameters: reading from the controller… {count} bytes</source>
-        <translation>参数：正在从控制器读取… {count} 字节</translation>
-    </message>
-    <message>
-        <source>Parameters: controller (read {time})</source>
-        <translation>参数：控制器（{time} 读取）</translation>
-    </message>
-    <message>
         <source>The connected controller&apos;s own parameter file, read at {time}</source>
         <translation>已连接控制器自身的参数文件，读取于 {time}</translation>
-    </message>
-    <message>
-        <source>Parameters: file {name}</source>
-        <translation>参数：文件 {name}</translation>
     </message>
     <message>
         <source>Parameter file {path}</source>
         <translation>参数文件 {path}</translation>
     </message>
     <message>
-        <source>Parameters: vendor example, not this controller&apos;s</source>
-        <translation>参数：厂家示例，不是本控制器的</translation>
+        <source>controller (read {time})</source>
+        <translation>控制器（{time} 读取）</translation>
+    </message>
+    <message>
+        <source>file {name}</source>
+        <translation>文件 {name}</translation>
+    </message>
+    <message>
+        <source>vendor example, not this controller&apos;s</source>
+        <translation>厂家示例，不是本控制器的</translation>
     </message>
     <message>
         <source>The vendor&apos;s example Parameter.ini shipped with RobotAnno Studio: degrees, soft limits and kinematics may not be this arm&apos;s.</source>
         <translation>RobotAnno Studio 随附的厂家示例 Parameter.ini：角度、软限位和运动学可能与本机械臂不符。</translation>
+    </message>
+    <message>
+        <source>reading from the controller… {count} bytes</source>
+        <translation>正在从控制器读取… {count} 字节</translation>
+    </message>
+    <message>
+        <source>not confirmed for this controller ({what})</source>
+        <translation>未针对本控制器确认（{what}）</translation>
     </message>
     <message>
         <source>Firmware: {line}</source>
@@ -901,6 +921,10 @@ Controller firmware: {firmware}</source>
     <message>
         <source>Firmware: not known</source>
         <translation>固件：未知</translation>
+    </message>
+    <message>
+        <source>Parameters: {what}</source>
+        <translation>参数：{what}</translation>
     </message>
 </context>
 <context>
@@ -1047,6 +1071,17 @@ Controller firmware: {firmware}</source>
     <message>
         <source>not available: stop and idle</source>
         <translation>不可用：停止并进入空闲</translation>
+    </message>
+</context>
+<context>
+    <name>SingleInstance</name>
+    <message>
+        <source>RobotAnno Studio is already running: its window was brought to the front.</source>
+        <translation>RobotAnno Studio 已在运行：已将其窗口切换到前台。</translation>
+    </message>
+    <message>
+        <source>RobotAnno Studio is already running, but it did not answer. Close it (or end it in the Task Manager) and start again.</source>
+        <translation>RobotAnno Studio 已在运行，但没有应答。请关闭它（或在任务管理器中结束它）后重新启动。</translation>
     </message>
 </context>
 <context>
