@@ -1,0 +1,323 @@
+"""The code view: a plain-text editor with line numbers, marks of findings, comments, go to line and zoom."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from PySide6.QtCore import QRect, QSize, Qt, Signal, Slot
+from PySide6.QtGui import (
+    QAction,
+    QColor,
+    QFontDatabase,
+    QKeySequence,
+    QPainter,
+    QPaintEvent,
+    QTextCharFormat,
+    QTextCursor,
+    QTextFormat,
+    QWheelEvent,
+)
+from PySide6.QtWidgets import QInputDialog, QPlainTextEdit, QTextEdit, QWidget
+
+from app.editor.columns import utf16_positions
+from app.findings import Finding, Severity
+from app.program.lexer import lex_line
+
+COMMENT = "//"
+ZOOM_RANGE = (-6, 24)  # steps of one point from the starting size
+# Beyond this many underlines the extra selections cost more per keystroke than they help: the gutter
+# marks and the problems list still show every finding.
+MAX_UNDERLINES = 2000
+_CURRENT_LINE = QColor("#fff8d6")
+_MARK = {Severity.ERROR: QColor("#d32f2f"), Severity.WARNING: QColor("#f9a825")}
+_GUTTER_PAD = 4  # px either side of the numbers
+_MARK_WIDTH = 4  # px: the coloured bar of a line with findings
+
+
+class _Gutter(QWidget):
+    """The line-number area at the view's left, painted by the view."""
+
+    def __init__(self, view: CodeView) -> None:
+        super().__init__(view)
+        self._view = view
+
+    def sizeHint(self) -> QSize:
+        return QSize(self._view.gutter_width(), 0)
+
+    def paintEvent(self, event: QPaintEvent) -> None:
+        self._view.paint_gutter(event)
+
+
+class CodeView(QPlainTextEdit):
+    """Edits one program's text. Findings shown by `show_findings` are wavy underlines and gutter marks."""
+
+    zoom_changed = Signal(int)  # the zoom step, 0 at the starting size
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setFont(QFontDatabase.systemFont(QFontDatabase.SystemFont.FixedFont))
+        self.setLineWrapMode(QPlainTextEdit.LineWrapMode.NoWrap)
+        self._zoom = 0
+        self._marks: dict[int, Severity] = {}  # 0-based block number → the most severe finding there
+        self._underlines: list[QTextEdit.ExtraSelection] = []
+        self.gutter = _Gutter(self)
+        self.blockCountChanged.connect(self._fit_gutter)
+        self.updateRequest.connect(self._scroll_gutter)
+        self.cursorPositionChanged.connect(self._refresh_selections)
+        self._fit_gutter()
+        self._refresh_selections()
+        self.toggle_comment_action = self._action(self.tr("Toggle comment"), "Ctrl+/", self.toggle_comment)
+        self.go_to_line_action = self._action(self.tr("Go to line…"), "Ctrl+G", self.ask_line)
+        self.zoom_in_action = self._action(self.tr("Zoom in"), "Ctrl+=", self.zoom_in)
+        self.zoom_in_action.setShortcuts([QKeySequence("Ctrl+="), QKeySequence("Ctrl++")])
+        self.zoom_out_action = self._action(self.tr("Zoom out"), "Ctrl+-", self.zoom_out)
+        self.zoom_reset_action = self._action(self.tr("Reset zoom"), "Ctrl+0", self.reset_zoom)
+
+    def _action(self, text: str, keys: str, slot: object) -> QAction:
+        action = QAction(text, self)
+        action.setShortcut(QKeySequence(keys))
+        action.setShortcutContext(Qt.ShortcutContext.WidgetWithChildrenShortcut)
+        action.triggered.connect(slot)
+        self.addAction(action)
+        return action
+
+    # --- lines --------------------------------------------------------------------------------------
+
+    def go_to_line(self, number: int) -> None:
+        """The cursor to the start of 1-based line `number` (clamped to the text), kept in view."""
+        block = self.document().findBlockByNumber(max(0, min(number, self.blockCount()) - 1))
+        cursor = QTextCursor(block)
+        self.setTextCursor(cursor)
+        self.centerCursor()
+        self.setFocus()
+
+    def go_to(self, line: int, col: int) -> None:
+        """The cursor to 1-based `line` and `col` (a finding's place, columns as Python counts them)."""
+        self.go_to_line(line)
+        cursor = self.textCursor()
+        text = cursor.block().text()
+        positions = utf16_positions(text)
+        index = max(0, min(col - 1, len(text)))
+        cursor.setPosition(cursor.block().position() + (index if positions is None else positions[index]))
+        self.setTextCursor(cursor)
+
+    @Slot()
+    def ask_line(self) -> None:
+        line, ok = QInputDialog.getInt(
+            self,
+            self.tr("Go to line"),
+            self.tr("Line (1–%1):").replace("%1", str(self.blockCount())),
+            self.textCursor().blockNumber() + 1,
+            1,
+            self.blockCount(),
+        )
+        if ok:
+            self.go_to_line(line)
+
+    @Slot()
+    def toggle_comment(self) -> None:
+        """`//` added before every selected line (the current one without a selection), or taken away where
+        each non-blank one has it already: one step to undo."""
+        cursor = self.textCursor()
+        document = self.document()
+        first = document.findBlock(cursor.selectionStart())
+        last = document.findBlock(cursor.selectionEnd())
+        if cursor.hasSelection() and last.position() == cursor.selectionEnd() and last != first:
+            last = last.previous()  # a selection ending at a line's start leaves that line alone
+        blocks = [first]
+        while blocks[-1] != last and blocks[-1].next().isValid():
+            blocks.append(blocks[-1].next())
+        texts = [b.text() for b in blocks]
+        filled = [t for t in texts if t.strip()]
+        if not filled:
+            return
+        remove = all(t.lstrip().startswith(COMMENT) for t in filled)
+        indent = min(len(t) - len(t.lstrip()) for t in filled)
+        edit = QTextCursor(document)
+        edit.beginEditBlock()
+        for block, text in zip(blocks, texts, strict=True):
+            if not text.strip():
+                continue
+            if remove:
+                at = len(text) - len(text.lstrip())
+                length = len(COMMENT) + (1 if text[at + len(COMMENT) : at + len(COMMENT) + 1] == " " else 0)
+                edit.setPosition(block.position() + at)
+                edit.setPosition(block.position() + at + length, QTextCursor.MoveMode.KeepAnchor)
+                edit.removeSelectedText()
+            else:
+                edit.setPosition(block.position() + indent)
+                edit.insertText(COMMENT + " ")
+        edit.endEditBlock()
+
+    # --- zoom ---------------------------------------------------------------------------------------
+
+    @property
+    def zoom(self) -> int:
+        return self._zoom
+
+    def set_zoom(self, step: int) -> None:
+        step = max(ZOOM_RANGE[0], min(step, ZOOM_RANGE[1]))
+        if step == self._zoom:
+            return
+        if step > self._zoom:
+            self.zoomIn(step - self._zoom)
+        else:
+            self.zoomOut(self._zoom - step)
+        self._zoom = step
+        self._fit_gutter()
+        self.zoom_changed.emit(step)
+
+    @Slot()
+    def zoom_in(self) -> None:
+        self.set_zoom(self._zoom + 1)
+
+    @Slot()
+    def zoom_out(self) -> None:
+        self.set_zoom(self._zoom - 1)
+
+    @Slot()
+    def reset_zoom(self) -> None:
+        self.set_zoom(0)
+
+    def wheelEvent(self, event: QWheelEvent) -> None:
+        # QPlainTextEdit zooms on Ctrl + wheel only when read-only; an editor should too when editable.
+        if event.modifiers() & Qt.KeyboardModifier.ControlModifier:
+            delta = event.angleDelta().y()
+            if delta:
+                self.set_zoom(self._zoom + (1 if delta > 0 else -1))
+            event.accept()
+            return
+        super().wheelEvent(event)
+
+    # --- findings -----------------------------------------------------------------------------------
+
+    def show_findings(self, findings: Iterable[Finding]) -> None:
+        """Underline each finding and mark its line in the gutter; the findings of an earlier call go."""
+        document = self.document()
+        marks: dict[int, Severity] = {}
+        underlines: list[QTextEdit.ExtraSelection] = []
+        formats = {severity: _underline_format(colour) for severity, colour in _MARK.items()}
+        for finding in findings:
+            number = finding.line - 1
+            block = document.findBlockByNumber(number)
+            if not block.isValid():
+                continue
+            if marks.get(number) is not Severity.ERROR:
+                marks[number] = finding.severity
+            if len(underlines) >= MAX_UNDERLINES:
+                continue
+            text = block.text()
+            start, end = _span(text, finding)
+            positions = utf16_positions(text)
+            if positions is not None:
+                start, end = positions[start], positions[end]
+            selection = QTextEdit.ExtraSelection()
+            selection.cursor = QTextCursor(document)
+            selection.cursor.setPosition(block.position() + start)
+            selection.cursor.setPosition(block.position() + end, QTextCursor.MoveMode.KeepAnchor)
+            selection.format = formats[finding.severity]
+            underlines.append(selection)
+        self._marks = marks
+        self._underlines = underlines
+        self._refresh_selections()
+        self.gutter.update()
+
+    def marks(self) -> dict[int, Severity]:
+        """The gutter's marks: 1-based line → the most severe finding on it."""
+        return {number + 1: severity for number, severity in self._marks.items()}
+
+    def underlines(self) -> list[tuple[int, int, int, Severity]]:
+        """Each underline as (1-based line, 0-based start, end in the line's UTF-16 units, severity)."""
+        out = []
+        for selection in self._underlines:
+            cursor = selection.cursor
+            block = self.document().findBlock(cursor.selectionStart())
+            colour = selection.format.underlineColor()
+            severity = next(s for s, c in _MARK.items() if c == colour)
+            start = cursor.selectionStart() - block.position()
+            out.append((block.blockNumber() + 1, start, cursor.selectionEnd() - block.position(), severity))
+        return out
+
+    @Slot()
+    def _refresh_selections(self) -> None:
+        current = QTextEdit.ExtraSelection()
+        current.format.setBackground(_CURRENT_LINE)
+        current.format.setProperty(QTextFormat.Property.FullWidthSelection, True)
+        current.cursor = self.textCursor()
+        current.cursor.clearSelection()
+        self.setExtraSelections([current, *self._underlines])
+
+    # --- the gutter ---------------------------------------------------------------------------------
+
+    def gutter_width(self) -> int:
+        digits = len(str(max(1, self.blockCount())))
+        return _MARK_WIDTH + 2 * _GUTTER_PAD + self.fontMetrics().horizontalAdvance("9") * max(3, digits)
+
+    @Slot()
+    def _fit_gutter(self) -> None:
+        self.setViewportMargins(self.gutter_width(), 0, 0, 0)
+        self._place_gutter()
+
+    @Slot(QRect, int)
+    def _scroll_gutter(self, rect: QRect, dy: int) -> None:
+        if dy:
+            self.gutter.scroll(0, dy)
+        else:
+            self.gutter.update(0, rect.y(), self.gutter.width(), rect.height())
+
+    def resizeEvent(self, event: object) -> None:
+        super().resizeEvent(event)  # type: ignore[arg-type]
+        self._place_gutter()
+
+    def _place_gutter(self) -> None:
+        contents = self.contentsRect()
+        self.gutter.setGeometry(
+            QRect(contents.left(), contents.top(), self.gutter_width(), contents.height())
+        )
+
+    def paint_gutter(self, event: QPaintEvent) -> None:
+        painter = QPainter(self.gutter)
+        painter.fillRect(event.rect(), self.palette().window())
+        painter.setFont(self.font())
+        block = self.firstVisibleBlock()
+        top = round(self.blockBoundingGeometry(block).translated(self.contentOffset()).top())
+        height = self.fontMetrics().height()
+        width = self.gutter.width()
+        current = self.textCursor().blockNumber()
+        while block.isValid() and top <= event.rect().bottom():
+            bottom = top + round(self.blockBoundingRect(block).height())
+            if block.isVisible() and bottom >= event.rect().top():
+                number = block.blockNumber()
+                severity = self._marks.get(number)
+                if severity is not None:
+                    painter.fillRect(0, top, _MARK_WIDTH, bottom - top, _MARK[severity])
+                painter.setPen(self.palette().text().color() if number == current else QColor("#8a8a8a"))
+                painter.drawText(
+                    0, top, width - _GUTTER_PAD, height, Qt.AlignmentFlag.AlignRight, str(number + 1)
+                )
+            block = block.next()
+            top = bottom
+        painter.end()
+
+
+def _underline_format(colour: QColor) -> QTextCharFormat:
+    fmt = QTextCharFormat()
+    fmt.setUnderlineStyle(QTextCharFormat.UnderlineStyle.SpellCheckUnderline)
+    fmt.setUnderlineColor(colour)
+    return fmt
+
+
+def _span(text: str, finding: Finding) -> tuple[int, int]:
+    """The columns [start, end) of a line that a finding is about: its fix's, else the token at its column,
+    else the rest of the line (at least one character where the line has one)."""
+    start = max(0, min(finding.col - 1, len(text)))
+    fix = finding.fix
+    if fix is not None and fix.line == finding.line and fix.end_col > fix.col:
+        return max(0, min(fix.col - 1, len(text))), max(0, min(fix.end_col - 1, len(text)))
+    for token in lex_line(text):
+        if token.start == start:
+            return start, token.end
+    end = len(text.rstrip())
+    if end <= start:
+        start, end = max(0, min(start, len(text) - 1)), len(text)
+    return start, end
