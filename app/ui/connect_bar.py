@@ -72,6 +72,13 @@ class ConnectBar(QWidget):
         index = self.ports.findData(device)
         if index < 0 and url.startswith("sim:"):
             index = 0
+        elif index < 0 and url and identity is None:
+            # A port no scan lists (socket://…, a plain COM port named on the command line) is offered by
+            # its name, so that the bar shows the port in use and not the simulator in the first row. A USB
+            # adapter not plugged in is not: it is found again by its identity when it comes back.
+            self._offered.append(PortInfo(url, url, identity))
+            self.ports.addItem(url, url)
+            index = self.ports.count() - 1
         self.ports.setCurrentIndex(max(index, 0))
 
     def selected_port(self) -> PortInfo:

@@ -63,7 +63,7 @@ class ConnectionController(QObject):
         settings.set(keys.ENCODING, encoding)
         self._bar.remember(port.device, port.identity)
         self.reconnector.set_identity(port.identity)
-        self._status.show_port(port.description)
+        self._status.show_port(port.description, port.device)
         self._context.session.connect(port.device, encoding)
 
     @Slot()

@@ -3,22 +3,23 @@
 from __future__ import annotations
 
 from PySide6.QtCore import Slot
-from PySide6.QtWidgets import QHBoxLayout, QLabel, QWidget
+from PySide6.QtWidgets import QHBoxLayout, QWidget
 
 from app.device.events import SessionState, StateChanged
 from app.device.messages import Mode
+from app.widgets.elided_label import ElidedLabel
 from app.widgets.mode_buttons import mode_name
 
 
 class ConnectionStatus(QWidget):
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        self.port = QLabel(self)
-        self.state = QLabel(self)
+        self.port = ElidedLabel(parent=self)
+        self.state = ElidedLabel(parent=self)
         self.state.setObjectName("link_state")
-        self.mode = QLabel(self)
+        self.mode = ElidedLabel(parent=self)
         self.mode.setObjectName("mode")
-        self.health = QLabel(self)
+        self.health = ElidedLabel(parent=self)
         self.health.setObjectName("health")
         layout = QHBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
@@ -37,8 +38,10 @@ class ConnectionStatus(QWidget):
             SessionState.LOST: self.tr("Port lost"),
         }[state]
 
-    def show_port(self, description: str) -> None:
+    def show_port(self, description: str, device: str = "") -> None:
+        """The port in use, as people know it; what was opened (`socket://…`, `COM3`) in its tooltip."""
         self.port.setText(description)
+        self.port.setToolTip(device or description)
 
     @Slot(object)
     def show_state(self, event: StateChanged) -> None:
@@ -51,6 +54,6 @@ class ConnectionStatus(QWidget):
 
     @Slot(int, int)
     def show_health(self, answered: int, missed: int) -> None:
-        self.health.setText(self.tr("Polls: {answered} answered, {missed} missed").format(
-            answered=answered, missed=missed
-        ))
+        self.health.setText(
+            self.tr("Polls: {answered} answered, {missed} missed").format(answered=answered, missed=missed)
+        )

@@ -1,5 +1,5 @@
-"""The main window: lays out the connect bar, the docks, menus and the status bar, and forwards; each panel
-is its own module."""
+"""The main window: lays out the connect bar, the workspace (tabs of documents), the docks, menus and the
+status bar, and forwards; each panel is its own module, the named layouts are layouts.py's."""
 
 from __future__ import annotations
 
@@ -8,10 +8,10 @@ from PySide6.QtGui import QAction, QCloseEvent, QKeySequence
 from PySide6.QtWidgets import (
     QApplication,
     QDockWidget,
-    QLabel,
     QMainWindow,
     QMessageBox,
     QPlainTextEdit,
+    QTabWidget,
     QVBoxLayout,
     QWidget,
 )
@@ -30,14 +30,14 @@ from app.ui.device_panel import DevicePanel
 from app.ui.escape_stop import EscapeStop
 from app.ui.jog_panel import JogPanel
 from app.ui.language import message_language
+from app.ui.layouts import LayoutSwitcher, scrolling
 from app.ui.parameter_source_label import ParameterSourceLabel
 from app.ui.position_panel import PositionPanel
 from app.ui.safety_panel import SafetyPanel
 from app.ui.speed_panel import SpeedPanel
 from app.ui.teach_action import insert_taught_line
+from app.widgets.elided_label import ElidedLabel
 from app.widgets.mode_buttons import mode_name
-
-_LAYOUT_VERSION = 3  # bump when docks are added or renamed, so an old saved layout is not applied
 
 
 class MainWindow(QMainWindow):
@@ -58,7 +58,12 @@ class MainWindow(QMainWindow):
         column.setContentsMargins(0, 0, 0, 0)
         self.connection = ConnectionController(context, self.connect_bar, self.status, central)
         column.addWidget(self.connection.banner)
-        column.addWidget(self.program_text, 1)
+        # The workspace: tabs of documents (the program now; parameter files, the arm view, plots later).
+        self.documents = QTabWidget(central)
+        self.documents.setObjectName("documents")
+        self.documents.setDocumentMode(True)
+        self.documents.addTab(self.program_text, self.tr("Program"))
+        column.addWidget(self.documents, 1)
         self.setCentralWidget(central)
 
         self.device_panel = DevicePanel(context, self)
@@ -81,9 +86,10 @@ class MainWindow(QMainWindow):
         self.tabifyDockWidget(self.docks["speed_dock"], self.docks["safety_dock"])
         self.docks["speed_dock"].raise_()
 
-        self._servo = QLabel(self)
+        # Elided where the window is narrow: a status text never widens the window.
+        self._servo = ElidedLabel(parent=self)
         self._servo.setObjectName("servo_state")
-        self._safety = QLabel(self)
+        self._safety = ElidedLabel(parent=self)
         self._safety.setObjectName("safety_summary")
         self.parameter_reader = ControllerParameterReader(context, self)
         self.parameter_source = ParameterSourceLabel(context.robot, self.parameter_reader, self)
@@ -91,7 +97,10 @@ class MainWindow(QMainWindow):
         self.statusBar().addPermanentWidget(self.parameter_source)
         self.statusBar().addPermanentWidget(self._servo)
         self.statusBar().addPermanentWidget(self._safety)
+        # A message is cut at the status bar's edge: the whole of it stays readable in the tooltip.
+        self.statusBar().messageChanged.connect(self._show_message_tooltip)
 
+        self.layouts = LayoutSwitcher(self, self.docks, context.settings)
         self._build_menus()
         self.speed_panel.speed_confirmed.connect(self.jog_panel.set_speed_values)
         self.position_panel.line_taught.connect(self._insert_taught_line)
@@ -117,23 +126,21 @@ class MainWindow(QMainWindow):
     def _add_dock(self, title: str, name: str, widget: QWidget, area: Qt.DockWidgetArea) -> QDockWidget:
         dock = QDockWidget(title, self)
         dock.setObjectName(name)
-        dock.setWidget(widget)
+        dock.setWidget(scrolling(widget))  # a short dock scrolls its panel rather than squeezing it
         self.addDockWidget(area, dock)
         self.docks[name] = dock
         return dock
 
     def _restore_layout(self) -> None:
-        settings = self._context.settings
-        geometry, state = settings.get(keys.WINDOW_GEOMETRY), settings.get(keys.WINDOW_STATE)
+        geometry = self._context.settings.get(keys.WINDOW_GEOMETRY)
         if geometry:
             self.restoreGeometry(QByteArray(geometry))
-        if state:
-            self.restoreState(QByteArray(state), _LAYOUT_VERSION)
+        self.layouts.restore()
 
     def save_layout(self) -> None:
         settings = self._context.settings
         settings.set(keys.WINDOW_GEOMETRY, bytes(self.saveGeometry().data()))
-        settings.set(keys.WINDOW_STATE, bytes(self.saveState(_LAYOUT_VERSION).data()))
+        self.layouts.save()
         settings.sync()
 
     # --- menus ----------------------------------------------------------------------------------
@@ -190,7 +197,15 @@ class MainWindow(QMainWindow):
         self.toolbar.addWidget(self.connect_bar)
         self.toolbar.addAction(self.estop_action)
 
+        self.layout_toolbar = self.addToolBar(self.tr("Layouts"))
+        self.layout_toolbar.setObjectName("layout_toolbar")
         self.view_menu = bar.addMenu(self.tr("&View"))
+        for action in self.layouts.actions.values():
+            self.layout_toolbar.addAction(action)
+            self.view_menu.addAction(action)
+        self.layout_toolbar.addAction(self.layouts.reset_action)
+        self.view_menu.addAction(self.layouts.reset_action)
+        self.view_menu.addSeparator()
         for dock in self.docks.values():
             self.view_menu.addAction(dock.toggleViewAction())
 
@@ -209,6 +224,10 @@ class MainWindow(QMainWindow):
         )
 
     # --- status bar -----------------------------------------------------------------------------
+    @Slot(str)
+    def _show_message_tooltip(self, message: str) -> None:
+        self.statusBar().setToolTip(message)
+
     @Slot(object)
     def _show_servo(self, on: bool | None) -> None:
         text = {None: self.tr("Servo: unknown"), True: self.tr("Servo: on"), False: self.tr("Servo: off")}[on]

@@ -7,19 +7,20 @@ from __future__ import annotations
 import time
 
 from PySide6.QtCore import Slot
-from PySide6.QtWidgets import QLabel, QWidget
+from PySide6.QtWidgets import QWidget
 
 from app.ui.controller_parameters import ControllerParameterReader
 from app.ui.robot_model import ParameterOrigin, RobotModel
+from app.widgets.elided_label import ElidedLabel
 
 AMBER = "color: #b26a00; font-weight: bold;"
 
 
-class ParameterSourceLabel(QLabel):
+class ParameterSourceLabel(ElidedLabel):
     def __init__(
         self, robot: RobotModel, reader: ControllerParameterReader, parent: QWidget | None = None
     ) -> None:
-        super().__init__(parent)
+        super().__init__(parent=parent, min_chars=16)
         self.setObjectName("parameter_source")
         self._robot = robot
         self._reader = reader

@@ -4,13 +4,14 @@ cancel; the banner that shows it."""
 from __future__ import annotations
 
 from PySide6.QtCore import QObject, QTimer, Signal, Slot
-from PySide6.QtWidgets import QFrame, QHBoxLayout, QLabel, QPushButton, QWidget
+from PySide6.QtWidgets import QFrame, QHBoxLayout, QPushButton, QWidget
 
 from app.device.events import JobFinished, JobKind, SessionState, StateChanged
 from app.device.ports import PortIdentity, PortInfo, find_by_identity
 from app.device.session import Session
 from app.ui.port_scanner import PortScanner
 from app.ui.session_bridge import SessionBridge
+from app.widgets.elided_label import ElidedLabel
 
 
 class Reconnector(QObject):
@@ -108,7 +109,7 @@ class LostBanner(QFrame):
         super().__init__(parent)
         self.setObjectName("lost_banner")
         self.setStyleSheet("#lost_banner { background: #fff3cd; border: 1px solid #c69500; }")
-        self.message = QLabel(self)
+        self.message = ElidedLabel(parent=self, min_chars=20)  # a long reason must not widen the window
         self.message.setObjectName("lost_message")
         self.cancel = QPushButton(self.tr("Cancel"), self)
         self.now = QPushButton(self.tr("Reconnect now"), self)

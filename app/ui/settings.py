@@ -26,7 +26,12 @@ LAST_PORT_IDENTITY: Setting[str] = Setting("connection/last_identity", "")
 ENCODING: Setting[str] = Setting("connection/encoding", "gbk")
 AUTO_RECONNECT: Setting[bool] = Setting("connection/auto_reconnect", True)
 WINDOW_GEOMETRY: Setting[bytes] = Setting("window/geometry", b"", raw_bytes=True)
-WINDOW_STATE: Setting[bytes] = Setting("window/state", b"", raw_bytes=True)
+CURRENT_LAYOUT: Setting[str] = Setting("window/current_layout", "jog_and_teach")  # a layouts.Layout value
+# Each named layout's dock state as it was last left (QMainWindow.saveState); empty: its default.
+LAYOUT_STATES: dict[str, Setting[bytes]] = {
+    name: Setting(f"window/layouts/{name}", b"", raw_bytes=True)
+    for name in ("jog_and_teach", "program", "monitor")
+}
 JOG_MODE: Setting[str] = Setting("jog/mode", "step")  # JogMode value
 JOG_STEP: Setting[float] = Setting("jog/step", 1.0)
 KEYBOARD_JOG: Setting[bool] = Setting("jog/keyboard", False)

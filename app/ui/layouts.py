@@ -1,0 +1,154 @@
+"""The named dock layouts (Jog and teach, Program, Monitor): their defaults, switching between them one click
+apart, each remembered as it was last left, and Reset layout."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum
+
+from PySide6.QtCore import QByteArray, QObject, Qt, Slot
+from PySide6.QtGui import QAction, QActionGroup
+from PySide6.QtWidgets import QDockWidget, QFrame, QMainWindow, QScrollArea, QWidget
+
+from app.ui import settings as keys
+from app.ui.settings import Settings
+
+# Bump when docks are added or renamed, or a default changes, so that an old saved state is not applied.
+LAYOUT_VERSION = 4
+
+Area = Qt.DockWidgetArea
+_VERTICAL, _HORIZONTAL = Qt.Orientation.Vertical, Qt.Orientation.Horizontal
+
+
+class Layout(Enum):
+    JOG_AND_TEACH = "jog_and_teach"
+    PROGRAM = "program"
+    MONITOR = "monitor"
+
+
+@dataclass(frozen=True)
+class Arrangement:
+    """Where the docks go by default: per area, one stack of docks tabbed together (the first raised), and
+    the area's width (left, right) or height (bottom) in logical px."""
+
+    stacks: tuple[tuple[Area, tuple[str, ...], int], ...]
+
+
+# Sized for a 1366x768 laptop (about 626 px between the toolbar and the status bar): the left column takes
+# the full height (the window's corners), the console spans below the workspace and the right column, and no
+# column holds more than one panel's height; the others wait one tab click away, each in its scroll area.
+DEFAULTS: dict[Layout, Arrangement] = {
+    Layout.JOG_AND_TEACH: Arrangement((
+        (Area.LeftDockWidgetArea, ("jog_dock",), 500),
+        (Area.RightDockWidgetArea, ("position_dock", "speed_dock", "device_dock", "safety_dock"), 430),
+        (Area.BottomDockWidgetArea, ("console_dock",), 190),
+    )),
+    Layout.PROGRAM: Arrangement((
+        (Area.RightDockWidgetArea, ("device_dock", "position_dock", "jog_dock", "speed_dock", "safety_dock"),
+         420),
+        (Area.BottomDockWidgetArea, ("console_dock",), 220),
+    )),
+    Layout.MONITOR: Arrangement((
+        (Area.LeftDockWidgetArea, ("device_dock", "speed_dock", "jog_dock"), 330),
+        (Area.RightDockWidgetArea, ("position_dock", "safety_dock"), 430),
+        (Area.BottomDockWidgetArea, ("console_dock",), 260),
+    )),
+}  # fmt: skip
+
+
+def scrolling(panel: QWidget) -> QScrollArea:
+    """The panel in a scroll area, so a short dock scrolls rather than squeezes (or overflows) it."""
+    area = QScrollArea()
+    area.setWidgetResizable(True)
+    area.setFrameShape(QFrame.Shape.NoFrame)
+    area.setWidget(panel)
+    return area
+
+
+class LayoutSwitcher(QObject):
+    """Owns the layout actions (`actions`, checkable, one per layout; `reset_action`) that the window puts
+    in its toolbar and View menu, and saves and restores each layout's state in the settings."""
+
+    def __init__(self, window: QMainWindow, docks: dict[str, QDockWidget], settings: Settings) -> None:
+        super().__init__(window)
+        self._window = window
+        self._docks = docks
+        self._settings = settings
+        # The left column (Jog, the tallest panel) takes the full height; the console spans the rest below.
+        window.setCorner(Qt.Corner.BottomLeftCorner, Area.LeftDockWidgetArea)
+        window.setCorner(Qt.Corner.BottomRightCorner, Area.BottomDockWidgetArea)
+        names = {
+            Layout.JOG_AND_TEACH: self.tr("&Jog and teach"),
+            Layout.PROGRAM: self.tr("&Program"),
+            Layout.MONITOR: self.tr("&Monitor"),
+        }
+        tips = {
+            Layout.JOG_AND_TEACH: self.tr("Jog, the pose and teaching beside the program"),
+            Layout.PROGRAM: self.tr("The program large, the device and the console beside it"),
+            Layout.MONITOR: self.tr("The pose, the device and a tall console, to watch a run"),
+        }
+        group = QActionGroup(self)
+        group.setExclusive(True)
+        self.actions: dict[Layout, QAction] = {}
+        for index, layout in enumerate(Layout, start=1):
+            action = QAction(names[layout], self)
+            action.setObjectName(f"layout_{layout.value}")
+            action.setCheckable(True)
+            action.setToolTip(tips[layout])
+            action.setShortcut(f"Alt+{index}")
+            action.triggered.connect(lambda _checked=False, chosen=layout: self.switch_to(chosen))
+            group.addAction(action)
+            self.actions[layout] = action
+        self.reset_action = QAction(self.tr("&Reset layout"), self)
+        self.reset_action.setObjectName("layout_reset")
+        self.reset_action.setToolTip(self.tr("Put the panels of this layout back where they were at first"))
+        self.reset_action.triggered.connect(self.reset)
+        try:
+            self.current = Layout(settings.get(keys.CURRENT_LAYOUT))
+        except ValueError:
+            self.current = Layout.JOG_AND_TEACH
+
+    def restore(self) -> None:
+        """At start: the layout in use last time, as it was left."""
+        self._show(self.current)
+
+    def save(self) -> None:
+        """The current layout's state into the settings (on every switch and when the window closes)."""
+        state = bytes(self._window.saveState(LAYOUT_VERSION).data())
+        self._settings.set(keys.LAYOUT_STATES[self.current.value], state)
+        self._settings.set(keys.CURRENT_LAYOUT, self.current.value)
+
+    @Slot()
+    def switch_to(self, layout: Layout) -> None:
+        if layout is not self.current:
+            self.save()
+        self._show(layout)
+        self._settings.set(keys.CURRENT_LAYOUT, layout.value)
+
+    @Slot()
+    def reset(self) -> None:
+        self._settings.set(keys.LAYOUT_STATES[self.current.value], b"")
+        self.apply_default(self.current)
+
+    def _show(self, layout: Layout) -> None:
+        self.current = layout
+        self.actions[layout].setChecked(True)
+        state = self._settings.get(keys.LAYOUT_STATES[layout.value])
+        if not state or not self._window.restoreState(QByteArray(state), LAYOUT_VERSION):
+            self.apply_default(layout)
+
+    def apply_default(self, layout: Layout) -> None:
+        window = self._window
+        for dock in self._docks.values():
+            dock.setFloating(False)
+            window.removeDockWidget(dock)
+        for area, names, extent in DEFAULTS[layout].stacks:
+            first = self._docks[names[0]]
+            window.addDockWidget(area, first)
+            first.show()
+            for name in names[1:]:
+                window.tabifyDockWidget(first, self._docks[name])
+                self._docks[name].show()
+            first.raise_()
+            across = _VERTICAL if area is Area.BottomDockWidgetArea else _HORIZONTAL
+            window.resizeDocks([first], [extent], across)

@@ -1,0 +1,176 @@
+"""The window fits a laptop: its minimum size, every panel reachable in every named layout, the layouts
+remembered and reset, messages that never widen the window, and the connect bar naming the port in use."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import pytest
+from PySide6.QtCore import QCoreApplication, QRect, Qt
+from PySide6.QtWidgets import QDockWidget, QScrollArea, QWidget
+from studio_fixtures import close_window, open_window
+
+from app.device.events import SessionState
+from app.device.simulator.factory import make_controller
+from app.device.simulator.options import ClockKind, SimOptions
+from app.device.simulator.tcp_server import TcpServer
+from app.ui import settings as keys
+from app.ui.layouts import Layout
+from app.ui.main_window import MainWindow
+from app.widgets.jog_pad import JogKey
+
+LAPTOP = (1366, 697)  # the client area of a 1366x768 screen at 100 % with Windows's taskbar
+
+
+@pytest.fixture
+def window(qtbot, tmp_path) -> Iterator[MainWindow]:
+    win = open_window(qtbot, tmp_path)
+    yield win
+    close_window(win)
+
+
+def _settle() -> None:
+    for _ in range(3):  # a dock move posts its relayout
+        QCoreApplication.processEvents()
+
+
+def _fully_shown(widget: QWidget) -> bool:
+    """Shown and not cut by its scroll area, its dock or the window's edge."""
+    window = widget.window()
+    rect = QRect(widget.mapTo(window, widget.rect().topLeft()), widget.size())
+    return (
+        widget.isVisible()
+        and widget.visibleRegion().boundingRect() == widget.rect()
+        and window.rect().contains(rect)
+    )
+
+
+def _reachable(window: MainWindow, dock: QDockWidget) -> bool:
+    """Docked, open, and either in front or one tab click away, its panel in a scroll area."""
+    area = window.dockWidgetArea(dock)
+    scroll = dock.widget()
+    in_front = dock.isVisible() and not dock.visibleRegion().isEmpty()
+    tabbed = bool(window.tabifiedDockWidgets(dock))
+    return (
+        area is not Qt.DockWidgetArea.NoDockWidgetArea
+        and not dock.isFloating()
+        and not dock.isHidden()
+        and (in_front or tabbed)
+        and isinstance(scroll, QScrollArea)
+        and scroll.widgetResizable()
+    )
+
+
+def test_the_minimum_size_fits_a_laptop_in_every_layout(window: MainWindow) -> None:
+    for layout in Layout:
+        window.layouts.switch_to(layout)
+        _settle()
+        hint = window.minimumSizeHint()
+        assert hint.width() <= 1280 and hint.height() <= 680, (layout, hint)
+        assert all(_reachable(window, dock) for dock in window.docks.values()), layout
+        assert window.layouts.actions[layout].isChecked()
+
+
+def test_jog_stop_console_and_status_bar_are_on_a_laptop_screen(window: MainWindow) -> None:
+    window.resize(*LAPTOP)
+    _settle()
+    assert window.size().toTuple() == LAPTOP  # nothing asked for more
+    pad = window.jog_panel.pad
+    for joint in range(1, 7):
+        for sign in (-1, +1):
+            assert _fully_shown(pad.button(JogKey(joint, sign))), (joint, sign)
+    assert _fully_shown(pad.stop_button)
+    assert _fully_shown(window.console.command)
+    assert _fully_shown(window.statusBar())
+    assert _fully_shown(window.parameter_source)  # the status bar's widgets are elided, not pushed out
+    assert _fully_shown(window.status.state)
+    assert _fully_shown(window.position_panel.teach_button)
+    assert _fully_shown(window.program_text)
+
+
+def test_each_layout_is_remembered_and_reset(qtbot, tmp_path) -> None:
+    win = open_window(qtbot, tmp_path)
+    win.layouts.actions[Layout.PROGRAM].trigger()
+    _settle()
+    assert win.dockWidgetArea(win.docks["device_dock"]) is Qt.DockWidgetArea.RightDockWidgetArea
+    win.docks["safety_dock"].hide()
+    win.layouts.actions[Layout.JOG_AND_TEACH].trigger()  # its own default: Jog on the left, Safety open
+    _settle()
+    assert win.dockWidgetArea(win.docks["jog_dock"]) is Qt.DockWidgetArea.LeftDockWidgetArea
+    assert not win.docks["safety_dock"].isHidden()
+    win.layouts.actions[Layout.PROGRAM].trigger()
+    _settle()
+    assert win.docks["safety_dock"].isHidden()  # as it was left
+    close_window(win)
+    assert win.context.settings.get(keys.CURRENT_LAYOUT) == Layout.PROGRAM.value
+
+    again = open_window(qtbot, tmp_path)
+    try:
+        _settle()
+        assert again.layouts.current is Layout.PROGRAM and again.layouts.actions[Layout.PROGRAM].isChecked()
+        assert again.docks["safety_dock"].isHidden()
+        again.layouts.reset_action.trigger()
+        _settle()
+        assert all(_reachable(again, dock) for dock in again.docks.values())
+        again.layouts.actions[Layout.MONITOR].trigger()
+        _settle()
+        again.layouts.actions[Layout.PROGRAM].trigger()
+        _settle()
+        assert not again.docks["safety_dock"].isHidden()  # the reset is remembered too
+    finally:
+        close_window(again)
+
+
+def test_the_layouts_are_in_the_view_menu_and_the_toolbar(window: MainWindow) -> None:
+    actions = [*window.layouts.actions.values(), window.layouts.reset_action]
+    assert all(action in window.view_menu.actions() for action in actions)
+    assert all(action in window.layout_toolbar.actions() for action in actions)
+
+
+def test_a_long_reason_leaves_the_window_width_unchanged(qtbot, window: MainWindow) -> None:
+    window.resize(1280, 680)
+    _settle()
+    width = window.width()
+    reason = "the controller went away: " + "connection reset by peer " * 15
+    reason = reason[:400]
+    banner = window.connection.banner
+    banner.show_lost(reason)
+    window.status.show_port("socket://" + "very-long-host-name." * 20 + "example:5000")
+    window.statusBar().showMessage("The upload failed: " + reason)
+    _settle()
+    assert banner.isVisible()
+    assert window.width() == width and window.minimumSizeHint().width() <= 1280
+    assert banner.message.text().startswith("Connection lost (the controller went away")
+    assert banner.message.elided()
+    assert reason in banner.message.toolTip()  # the whole of it, where the label is cut
+    assert window.statusBar().toolTip() == "The upload failed: " + reason
+
+
+@pytest.fixture
+def tcp_url(tmp_path) -> Iterator[tuple[TcpServer, str]]:
+    controller = make_controller(SimOptions(tmp_path / "sim", ClockKind.WALL))
+    server = TcpServer(controller, "127.0.0.1", 0)
+    server.start()
+    host, port = server.address
+    yield server, f"socket://{host}:{port}"
+    server.stop()
+
+
+def test_the_connect_bar_shows_the_socket_in_use_and_its_loss_fits(
+    qtbot, window: MainWindow, tcp_url
+) -> None:
+    server, url = tcp_url
+    window.resize(1280, 680)
+    _settle()
+    width = window.width()
+    window.connection.connect_named(url, "gbk")  # as --connect takes it: a port no scan lists
+    qtbot.waitUntil(lambda: window.context.session.state is SessionState.ONLINE, timeout=5000)
+    qtbot.waitUntil(lambda: not window.parameter_reader.reading, timeout=10_000)
+    bar = window.connect_bar
+    assert bar.ports.currentText() == url and bar.selected_port().device == url
+    assert window.status.port.text() == url and window.status.port.toolTip() == url
+    server.stop()  # the TCP controller goes away
+    qtbot.waitUntil(lambda: window.connection.banner.isVisible(), timeout=5000)
+    _settle()
+    assert window.width() == width
+    assert bar.ports.currentText() == url  # still the port to reconnect to
