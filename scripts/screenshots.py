@@ -1,6 +1,7 @@
 """Take the README's screenshots: the real window, connected to the simulated controller and jogged to a
-pose, rendered on the display Qt is given (run under `xvfb-run -a -s "-screen 0 1280x1024x24"`).
-Writes docs/screenshots/*.png. The Chinese one needs a CJK font (Debian: fonts-wqy-microhei).
+pose, rendered on the display Qt is given (run under `xvfb-run -a -s "-screen 0 1366x768x24"`; `laptop`
+as the argument takes the 1366x768 one alone). Writes docs/screenshots/*.png. The Chinese one needs a CJK
+font (Debian: fonts-wqy-microhei).
 """
 
 from __future__ import annotations
@@ -82,7 +83,38 @@ def shoot_parameter_choice(name: str) -> None:
     print(OUT / name)
 
 
+def shoot_laptop(name: str) -> None:
+    """The window as a 1366x768 laptop shows it (run under `-screen 0 1366x768x24`): the client area left
+    by the title bar and the taskbar, the default layout, connected and jogged to a pose."""
+    app = create_application(sys.argv)
+    with tempfile.TemporaryDirectory() as home:
+        settings = Settings(QSettings(str(Path(home) / "settings.ini"), QSettings.Format.IniFormat))
+        context = build_context(settings)
+        window = build_window(context)
+        window.move(0, 0)
+        window.resize(1366, 697)
+        window.show()
+        window.connection.connect_port(PortInfo(f"sim://?state={home}", "Simulated controller"), "gbk")
+        settle(app, 1.0)
+        context.session.set_mode(Mode.DEBUG).result(10)
+        context.session.move_joints(POSE)
+        settle(app, 6.0)
+        window.position_panel.teach.action.trigger()
+        settle(app, 1.5)
+        frame = window.frameGeometry()
+        app.primaryScreen().grabWindow(0, frame.x(), frame.y(), frame.width(), frame.height()).save(
+            str(OUT / name)
+        )
+        window.close()
+        context.session.close()
+    print(OUT / name)
+
+
 if __name__ == "__main__":
+    if sys.argv[1:] == ["laptop"]:
+        shoot_laptop("main-window-1366x768.png")
+        sys.exit(0)
     shoot_parameter_choice("parameter-choice.png")
     shoot("en", "main-window.png")
     shoot("zh_CN", "main-window-zh.png")
+    shoot_laptop("main-window-1366x768.png")
