@@ -19,10 +19,10 @@ from app.device.messages import Mode
 from app.robot.params.document import ParamDocument, vendor_parameters
 from app.robot.params.model import RobotParameters
 from app.robot.params.usable import UnusableParameters, usable_parameters
-from app.ui.background import BackgroundCall, Outcome
 from app.ui.context import StudioContext
 from app.ui.language import message_language
 from app.ui.robot_model import ParameterOrigin, ParameterSource
+from app.widgets.background import BackgroundCall, Outcome
 
 
 class ParameterChoice(Enum):

@@ -8,7 +8,7 @@ from PySide6.QtCore import QObject, Signal, Slot
 
 from app.device.faults import FaultWatch
 from app.device.ports import PortInfo, list_serial_ports
-from app.ui.background import BackgroundCall, Outcome
+from app.widgets.background import BackgroundCall, Outcome
 
 _log = logging.getLogger(__name__)
 

@@ -1,0 +1,83 @@
+"""One program's editor: the code view with its highlighter, the live check and the quick fixes."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import replace
+
+from PySide6.QtCore import Signal, Slot
+from PySide6.QtGui import QTextCursor
+from PySide6.QtWidgets import QVBoxLayout, QWidget
+
+from app.editor.code_view import CodeView
+from app.editor.highlighter import ProgramHighlighter
+from app.editor.live_check import DEBOUNCE_MS, CheckResult, LiveCheck
+from app.findings import Finding, Fix
+from app.program.fixes import apply_fixes
+from app.robot.params.model import RobotParameters
+
+
+class ProgramEditor(QWidget):
+    """A program's text, coloured and checked as it is typed; `findings_changed` after each check."""
+
+    findings_changed = Signal(object)  # tuple[Finding, ...] of the text as it stands
+
+    def __init__(self, parent: QWidget | None = None, debounce_ms: int = DEBOUNCE_MS) -> None:
+        super().__init__(parent)
+        self.view = CodeView(self)
+        self.highlighter = ProgramHighlighter(self.view.document())
+        self.live_check = LiveCheck(self.view.document(), self, debounce_ms)
+        self.live_check.checked.connect(self._on_checked)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(self.view)
+
+    @property
+    def findings(self) -> tuple[Finding, ...]:
+        """The findings of the latest check (of the text as it stands only where `live_check.current`)."""
+        result = self.live_check.result
+        return result.findings if result is not None else ()
+
+    def set_text(self, text: str) -> None:
+        self.view.setPlainText(text)
+
+    def text(self) -> str:
+        return self.view.toPlainText()
+
+    def set_parameters(self, params: RobotParameters | None) -> None:
+        """The parameter file in use: its soft limits and reach feed the checks."""
+        self.live_check.set_parameters(params)
+
+    def apply_fixes(self, fixes: Iterable[Fix]) -> bool:
+        """Apply fixes of the latest check as one step to undo; False (and nothing changed) where the text
+        was edited since that check, as the fixes' columns may no longer hold."""
+        if not self.live_check.current:
+            return False
+        by_line: dict[int, list[Fix]] = {}
+        for fix in fixes:
+            by_line.setdefault(fix.line, []).append(replace(fix, line=1))
+        document = self.view.document()
+        cursor = QTextCursor(document)
+        cursor.beginEditBlock()
+        for number, line_fixes in by_line.items():
+            block = document.findBlockByNumber(number - 1)
+            if not block.isValid():
+                continue
+            old = block.text()
+            new = apply_fixes(old, line_fixes)  # one line's text: its fixes as line 1
+            if new != old:
+                cursor.setPosition(block.position())
+                cursor.setPosition(block.position() + block.length() - 1, QTextCursor.MoveMode.KeepAnchor)
+                cursor.insertText(new)
+        cursor.endEditBlock()
+        self.live_check.check_now()
+        return True
+
+    def fixes_like(self, finding: Finding) -> list[Fix]:
+        """The fixes of every finding of the same code in the file (all full-width slips, say)."""
+        return [f.fix for f in self.findings if f.code == finding.code and f.fix is not None]
+
+    @Slot(object)
+    def _on_checked(self, result: CheckResult) -> None:
+        self.view.show_findings(result.findings)
+        self.findings_changed.emit(result.findings)
