@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from app.device import conventions, protocol
-from app.device.events import JobKind
+from app.device.events import JobKind, SessionState
 from app.device.jobs import Job, JobCancelled, JobFailed
 from app.device.link import Origin
 from app.device.messages import ControlByte, ErrorReply, Message, Mode, Ok, RawData
@@ -49,12 +49,26 @@ def upload(
     body_bytes = protocol.upload_body(body, encoding)
 
     def work(job: Job) -> UploadResult:
+        try:
+            return send(job)
+        except JobCancelled:
+            if session.state is not SessionState.LOST:
+                raise
+            # The loss cancelled the job: say what happened, not that someone cancelled it.
+            raise JobFailed(
+                Text(
+                    f"the connection was lost during the upload to {slot}: upload again once it is back",
+                    f"上传到 {slot} 时连接中断：连接恢复后请重新上传",
+                )
+            ) from None
+
+    def send(job: Job) -> UploadResult:
         change_mode(session, job, Mode.FILE)
         try:
             link = session.require_link()
             mark = session.log.mark()
             ticket = link.send(data, Origin.UPLOAD)
-            _follow(session, job, ticket, len(data))
+            _follow(session, job, ticket, len(data), mark)
             reply = session.wait_for(job, _is_file_reply, mark, conventions.FILE_TIMEOUT_S + 1.0)
             if reply is None:
                 raise JobFailed(
@@ -75,8 +89,11 @@ def upload(
                 back = _read(session, job, slot, len(body_bytes))
                 if back != body_bytes:
                     raise JobFailed(
-                        f"verification failed: {slot} holds {len(back)} bytes that differ from the "
-                        f"{len(body_bytes)} sent"
+                        Text(
+                            f"verification failed: {slot} holds {len(back)} bytes that differ from the "
+                            f"{len(body_bytes)} sent",
+                            f"校验失败：{slot} 中的 {len(back)} 字节与发送的 {len(body_bytes)} 字节不一致",
+                        )
                     )
                 verified = True
             return UploadResult(slot, len(data), verified)
@@ -122,14 +139,19 @@ def _is_file_reply(message: Message) -> bool:
     return isinstance(message, Ok | ErrorReply)
 
 
-def _follow(session: Session, job: Job, ticket: int, total: int) -> None:
+def _follow(session: Session, job: Job, ticket: int, total: int, mark: int) -> None:
     """Report progress while the link writes the message; cancel stops the rest of it."""
     link = session.require_link()
     while not link.wait_sent(ticket, _PROGRESS_EVERY_S):
         session.progress(job, link.sent_bytes(ticket), total)
         if job.cancelled:
             link.cancel(ticket)
-            # The controller drops the incomplete body after its timeout and keeps the old slot.
+            # The controller drops the incomplete body after its timeout and keeps the old slot. Until
+            # then every byte it gets is a body byte: a 0x10 (or a poll) sent sooner would not leave file
+            # mode, and would keep the transfer alive. So file mode is left once its ERR has come.
+            session.log.wait_for(
+                _is_file_reply, mark, conventions.FILE_TIMEOUT_S + 1.0, lambda: not link.is_open
+            )
             raise JobCancelled(
                 Text("upload cancelled: the slot keeps what it held before", "上传已取消：文件槽保持原有内容")
             )

@@ -248,12 +248,12 @@ class Session:
         self._poller.join(1.0)
 
     def _on_lost(self, reason: str) -> None:
-        self._jobs.cancel_all()
         with self._lock:
             if self._state.is_open:
                 self._link = None
                 self._set_mode(None)
                 self._set_state(SessionState.LOST, reason)
+        self._jobs.cancel_all()  # after the state: a job cancelled by the loss finds it LOST and says so
 
     # --- incoming -------------------------------------------------------------------------------
     def _on_traffic(self, traffic: Traffic) -> None:

@@ -37,6 +37,16 @@ class Recorder:
             return self.cond.wait_for(predicate, timeout)
 
 
+def eventually(predicate, timeout: float = 5.0) -> bool:
+    """Until `predicate()` holds (for what a writer thread does on a port that records nothing)."""
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.001)
+    return True
+
+
 def _loop_link(rec: Recorder) -> Link:
     return Link.open("loop://", on_receive=rec.on_receive, on_lost=rec.on_lost, on_traffic=rec.on_traffic)
 
@@ -60,6 +70,7 @@ class SlowPort(serial.SerialBase):
     def __init__(self) -> None:
         self.written = bytearray()
         self.gate = threading.Event()
+        self.writing = threading.Event()  # set once a write has begun (and waits at the gate)
         super().__init__(timeout=0.05)
 
     def open(self) -> None:
@@ -80,6 +91,7 @@ class SlowPort(serial.SerialBase):
         return b""
 
     def write(self, data: bytes) -> int:
+        self.writing.set()
         self.gate.wait(5)
         self.written += data
         return len(data)
@@ -91,16 +103,12 @@ def test_urgent_bytes_overtake_the_queue_but_never_split_a_line() -> None:
     rec = Recorder()
     link = Link(port, on_receive=rec.on_receive, on_lost=rec.on_lost)
     try:
-        link.send(b"G00 J1=10.000\r\n")  # taken by the writer, blocked on the port
-        time.sleep(0.05)
-        for k in range(5):
-            link.send(f"G00 J1={k}.000\r\n".encode())
+        link.send(b"G00 J1=10.000\r\n")
+        assert port.writing.wait(5)  # taken by the writer, blocked on the port
+        tickets = [link.send(f"G00 J1={k}.000\r\n".encode()) for k in range(5)]
         link.send_urgent(b"J10\r\n", Origin.JOG)
         port.gate.set()
-        deadline = time.monotonic() + 5
-        while link.pending() and time.monotonic() < deadline:
-            time.sleep(0.01)
-        time.sleep(0.05)
+        assert link.wait_sent(tickets[-1], 5)  # the last one queued: everything is written
         lines = bytes(port.written).split(b"\r\n")
         assert lines[0] == b"G00 J1=10.000"
         assert lines[1] == b"J10"  # ahead of the five queued moves
@@ -115,12 +123,14 @@ def test_emergency_stop_discards_queued_motion() -> None:
     link = Link(port, on_receive=lambda d: None, on_lost=lambda r: None)
     try:
         link.send(b"J1+\r\n")
-        time.sleep(0.05)
-        for _ in range(3):
-            link.send(b"J2+\r\n")
+        assert port.writing.wait(5)  # the writer is blocked on the port with it
+        tickets = [link.send(b"J2+\r\n") for _ in range(3)]
         link.send_urgent(b"\x18", discard_queued=True)
         port.gate.set()
-        time.sleep(0.2)
+        # Discarded ones are done at once; were they written instead, they would be done only after it.
+        assert all(link.wait_sent(t, 5) for t in tickets)
+        assert eventually(lambda: b"\x18" in port.written)
+        assert link.pending() == 0
         assert bytes(port.written) == b"J1+\r\n\x18"
     finally:
         link.close()
@@ -132,13 +142,12 @@ def test_soft_reset_cuts_into_a_long_upload() -> None:
     link = Link(port, on_receive=lambda d: None, on_lost=lambda r: None)
     try:
         body = b"x" * (Link.CHUNK * 8)
-        link.send(body, Origin.UPLOAD)
-        time.sleep(0.05)
+        ticket = link.send(body, Origin.UPLOAD)
+        assert port.writing.wait(5)  # its first chunk is being written
         link.send_urgent(b"\x18")
         port.gate.set()
-        deadline = time.monotonic() + 5
-        while len(port.written) < len(body) + 1 and time.monotonic() < deadline:
-            time.sleep(0.01)
+        assert link.wait_sent(ticket, 5)
+        assert eventually(lambda: len(port.written) == len(body) + 1)
         written = bytes(port.written)
         assert written.index(b"\x18") < len(body)  # not after the whole body
         assert written.replace(b"\x18", b"") == body
@@ -152,12 +161,12 @@ def test_cancel_drops_a_queued_message() -> None:
     link = Link(port, on_receive=lambda d: None, on_lost=lambda r: None)
     try:
         link.send(b"A\r\n")
-        time.sleep(0.05)
+        assert port.writing.wait(5)
         ticket = link.send(b"B\r\n")
-        link.send(b"C\r\n")
+        last = link.send(b"C\r\n")
         link.cancel(ticket)
         port.gate.set()
-        time.sleep(0.2)
+        assert link.wait_sent(last, 5)  # written after B's turn: B would be in by now
         assert bytes(port.written) == b"A\r\nC\r\n"
         assert link.wait_sent(ticket, 0.1)
     finally:
@@ -206,12 +215,12 @@ def test_a_stop_sent_just_before_close_still_goes_out() -> None:
     port.open()
     link = Link(port, on_receive=lambda d: None, on_lost=lambda r: None)
     link.send(b"J1+\r\n")
-    time.sleep(0.05)  # the writer is blocked on the port with it
+    assert port.writing.wait(5)  # the writer is blocked on the port with it
     link.send(b"J2+\r\n")  # queued: dropped by the close
     link.send_urgent(b"J10\r\n")
     closing = threading.Thread(target=link.close)
     closing.start()  # close() begins while the writer is still blocked
-    time.sleep(0.05)
+    assert eventually(lambda: not link.is_open)
     port.gate.set()
     closing.join(5)
     assert bytes(port.written) == b"J1+\r\nJ10\r\n"

@@ -5,14 +5,15 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
+from round_trip import PollWitness
 from session_harness import SimSession, connected_session, wait_until
 
 from app.device import protocol
 from app.device.emergency_stop import EStopPart
-from app.device.events import HealthChanged, JobFinished, SessionState, StateChanged
+from app.device.events import HealthChanged, JobProgress, MessageReceived, SessionState, StateChanged
 from app.device.file_transfer import read_back, upload
 from app.device.jobs import JobCancelled, JobFailed
-from app.device.messages import Mode, TeachForm
+from app.device.messages import ErrorReply, Mode, TeachForm
 from app.device.protocol import JogDirection, Slot
 
 PROGRAM = "G00 J1=10 J2=0 J3=-90 J4=0 J5=-90 J6=0 // 第一点\nG06 T=500\nG00 J1=0\n"
@@ -58,7 +59,11 @@ def test_file_mode_suspends_polling(sim) -> None:
     session.set_mode(Mode.FILE).result(5)
     assert controller.mode is Mode.FILE
     count = events.sent().count(b"\x05")
-    wait_until(lambda: False, timeout=0.5)
+    witness = PollWitness(poll_hz=20.0)  # as the session's
+    try:
+        witness.wait_polls(4)  # three poll periods and more: none may go out
+    finally:
+        witness.close()
     assert events.sent().count(b"\x05") == count
     assert session.state is SessionState.ONLINE
     session.set_mode(Mode.IDLE).result(5)
@@ -126,19 +131,32 @@ def test_upload_to_ini_applies_the_parameters(sim) -> None:
 
 
 def test_cancelled_upload_leaves_the_slot_as_it_was(tmp_path) -> None:
-    bench = connected_session(f"sim://?state={tmp_path}&clock=manual&line_rate=1")
+    # On the wall clock: the controller drops the body 2 s after its last byte, while the job waits for it.
+    bench = connected_session(f"sim://?state={tmp_path}&clock=wall&line_rate=1")
     session, events, controller = bench.session, bench.events, bench.controller
     try:
         upload(session, Slot.run(7), "old", "G06 T=1\n").result(10)
         old = controller.slot(Slot.run(7)).body
-        job = upload(session, Slot.run(7), "new", "G06 T=2 // " + "x" * 20_000 + "\n")
-        assert wait_until(lambda: any(e.kind.value == "upload" for e in events.of(JobFinished)) or
-                          len(events.sent()) > 3000)
+        body = "G06 T=2 // " + "x" * 20_000 + "\n"  # about 1.7 s at the line rate
+        message = protocol.upload(Slot.run(7), "new", body)
+        before = controller.bytes_received
+        job = upload(session, Slot.run(7), "new", body)
+        # Cancelled once a measured part of the body has reached the controller: in the middle of it.
+        assert controller.wait_received(before + 3000, 10)
+        assert not job.future.done()
         job.cancel()
-        with pytest.raises(JobCancelled):
-            job.result(10)
-        controller.advance(3.0)  # the controller drops the incomplete body after 2 s
+        with pytest.raises(JobCancelled, match="upload cancelled: the slot keeps what it held before"):
+            job.result(10)  # the words of file_transfer._follow: it stopped the message it was sending
+        sent_x = events.sent().count(b"x")  # only the new body holds an `x`
+        assert 2000 < sent_x < 20_000
+        progress = [e for e in events.of(JobProgress) if e.job_id == job.id]
+        assert progress and all(e.total == len(message) and e.done < e.total for e in progress)
+        # The controller dropped the incomplete body (2 s after its last byte), and only then was file mode
+        # left: a 0x10 sooner would have been taken as a body byte.
+        dropped = [e for e in events.of(MessageReceived) if e.message == ErrorReply("timeout", "ERR timeout")]
+        assert dropped
         assert controller.slot(Slot.run(7)).body == old
+        assert wait_until(lambda: session.mode is Mode.IDLE and controller.mode is Mode.IDLE)
     finally:
         session.close()
 
@@ -213,8 +231,10 @@ def test_positions_are_polled_while_jogging(sim) -> None:
     assert events.of(PositionChanged)
     session.poll_positions(False)
     count = events.sent().count(b"P=J1")
-    wait_until(lambda: False, timeout=0.3)
-    assert events.sent().count(b"P=J1") <= count + 1
+    polls = events.sent().count(b"\x05")
+    # The same poller thread asks 0x05 at 20 Hz: six more of them span two position periods (10 Hz).
+    assert wait_until(lambda: events.sent().count(b"\x05") >= polls + 6)
+    assert events.sent().count(b"P=J1") <= count + 1  # at most the one asked as it was switched off
 
 
 def test_connecting_again_while_connected_replaces_the_link(sim, tmp_path) -> None:

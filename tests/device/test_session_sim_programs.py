@@ -8,6 +8,7 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import pytest
+from round_trip import round_trip
 from session_harness import SimSession, connected_session, wait_until
 
 from app.device.events import MessageReceived
@@ -42,8 +43,9 @@ def advance_until(bench: SimSession, done: Callable[[], bool], seconds: float, s
 
 
 def settled(bench: SimSession) -> list[str]:
-    """What has been shown once the link has delivered everything sent so far."""
-    wait_until(lambda: False, timeout=0.1)
+    """What has been shown once everything the controller sent so far has arrived (a 0x05 asked now is
+    answered after it)."""
+    round_trip(bench.session)
     return shown(bench)
 
 
@@ -101,7 +103,7 @@ def test_run_mode_end_to_end_with_pause_continue_and_idle(sim: SimSession) -> No
     expected = []
     for n in (1, 2, 3):
         expected += ["G08 ADD V1=V1+#1", "G08 PRINT V1", f"V1={n}", "G06 T=300"]
-    assert shown(sim)[:12] == expected
+    assert settled(sim)[:12] == expected  # the echo of `G06 T=300` may arrive just after `V1=3`
     session.send_control(ControlByte.STOP)
     assert wait_until(lambda: controller.paused)
     before = settled(sim)

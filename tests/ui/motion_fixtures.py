@@ -9,6 +9,7 @@ from pathlib import Path
 
 from PySide6.QtCore import QSettings
 from PySide6.QtWidgets import QWidget
+from round_trip import round_trip
 
 from app.device.events import SessionEvent, TrafficPassed
 from app.device.link import Direction, Traffic
@@ -72,6 +73,11 @@ class MotionStudio:
         sent = len(self.traffic.sent())
         arrived = self.controller.wait_received(sent, timeout)
         assert arrived, f"{sent - self.controller.bytes_received} bytes recorded as sent never reached it"
+
+    def round_trip(self) -> None:
+        """Until everything the panels asked the session to send so far has gone out and been taken in (a
+        0x05 queued behind it is answered): before a check that something was *not* sent."""
+        round_trip(self.session)
 
     def advance(self, seconds: float) -> None:
         """Let simulated time pass once what the host has sent so far has arrived."""

@@ -150,7 +150,7 @@ def test_a_step_whose_line_leaves_the_reach_is_refused_and_nothing_is_sent(qtbot
     assert "TX+ step refused" in text
     assert "reach" in text
     assert "6.0 mm into the line" in text
-    qtbot.wait(50)
+    studio.round_trip()
     assert not any(line.startswith("G") for line in studio.traffic.lines()[sent:])
 
 
@@ -165,7 +165,7 @@ def test_a_step_whose_line_passes_a_joint_limit_names_the_joint(qtbot, studio) -
     text = panel.pad.message.text()
     assert "TZ- step refused" in text
     assert "J3 would pass its positive limit 30°" in text
-    qtbot.wait(50)
+    studio.round_trip()
     assert not any(line.startswith("G") for line in studio.traffic.lines()[sent:])
 
 

@@ -133,7 +133,7 @@ def test_what_protocol_line_refuses_is_not_sent(qtbot, panel, context, tmp_path)
     panel.command.clear()
     _type(qtbot, panel, "P=VE")
     _wait_row(qtbot, panel, r"OUT user   P=VE$")
-    assert _row_matching(panel, r"0\.5") is None
+    assert _row_matching(panel, rf"^{_STAMP} OUT .*0\.5") is None  # (a time stamp may hold `0.5` too)
     assert panel.history.entries == ["!DEBUG", "P=VE"]
 
 

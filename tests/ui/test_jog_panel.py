@@ -179,6 +179,7 @@ def test_the_maximum_hold_time_stops_the_jog(qtbot, studio, tmp_path) -> None:
     qtbot.waitUntil(lambda: studio.traffic.count("J10") == 1, timeout=3000)
     assert "0.2 s" in panel.pad.message.text()
     qtbot.mouseRelease(panel.pad.button(J1_PLUS), Qt.MouseButton.LeftButton)
+    studio.round_trip()
     assert studio.traffic.count("J10") == 1  # the release after the stop sends nothing more
 
 
@@ -189,7 +190,7 @@ def _key(panel: JogPanel, kind: QEvent.Type, key: Qt.Key, text: str, repeat: boo
 def test_keyboard_hold_ignores_auto_repeat_and_a_second_key_stops(qtbot, studio) -> None:
     panel = _panel(qtbot, studio)
     _key(panel, QEvent.Type.KeyPress, Qt.Key.Key_Q, "q")
-    qtbot.wait(50)
+    studio.round_trip()
     assert studio.traffic.count("J1+") == 0, "keyboard jogging is off until enabled"
     panel.pad.keyboard.setChecked(True)
     assert "(Q)" in panel.pad.button(J1_PLUS).text()
@@ -239,7 +240,7 @@ def test_steps_beyond_the_host_enforced_limit_are_refused(qtbot, studio) -> None
     qtbot.mouseClick(panel.pad.button(J1_PLUS), Qt.MouseButton.LeftButton)
     assert "soft limit" in panel.pad.message.text()
     assert "175" in panel.pad.message.text()
-    qtbot.wait(50)
+    studio.round_trip()
     assert not any(line.startswith("G00 J1'") for line in studio.traffic.lines())
     qtbot.mouseClick(panel.pad.button(JogKey(1, -1)), Qt.MouseButton.LeftButton)
     qtbot.waitUntil(lambda: "G00 J1'-1.000" in studio.traffic.lines(), timeout=3000)
@@ -252,7 +253,7 @@ def test_hold_at_the_limit_is_refused(qtbot, studio) -> None:
     assert panel.hold.state is HoldState.IDLE
     assert "soft limit" in panel.pad.message.text()
     qtbot.mouseRelease(panel.pad.button(J1_PLUS), Qt.MouseButton.LeftButton)
-    qtbot.wait(50)
+    studio.round_trip()
     assert studio.traffic.count("J1+") == 0
 
 

@@ -8,8 +8,10 @@ from collections.abc import Iterator
 import pytest
 from PySide6.QtCore import Qt
 from PySide6.QtTest import QTest
+from round_trip import PollWitness
 from studio_fixtures import close_window, connect_sim, open_window
 
+from app.device import conventions
 from app.device.events import JobKind, SessionState
 from app.device.link import Direction
 from app.device.messages import Mode
@@ -88,7 +90,11 @@ def test_file_mode_suspends_polling(qtbot, window: MainWindow, tmp_path, traffic
     window.mode_buttons.button(Mode.FILE).click()
     qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.FILE).isChecked(), timeout=5000)
     polls = traffic.count(b"\x05")
-    qtbot.wait(600)  # two poll periods of 4 Hz: none may go out
+    witness = PollWitness(conventions.POLL_HZ_DEFAULT)  # the window's session polls at this rate
+    try:
+        qtbot.waitUntil(witness.after(3), timeout=10_000)  # two poll periods and more: none may go out
+    finally:
+        witness.close()
     assert traffic.count(b"\x05") == polls
     assert window.status.state.text() == "Connected"
 
@@ -119,8 +125,13 @@ def test_a_pulled_port_disables_controls_and_reconnects(qtbot, window: MainWindo
     assert not window.mode_buttons.button(Mode.DEBUG).isEnabled()
     assert not window.device_panel.estop.isEnabled()
     qtbot.waitUntil(lambda: "Reconnecting in" in window.connection.banner.message.text(), timeout=3000)
-    qtbot.wait(1500)  # one attempt fails while the cable is out
+    qtbot.waitSignal(  # one attempt fails while the cable is out
+        window.context.bridge.job_finished,
+        check_params_cb=lambda e: e.kind is JobKind.RECONNECT and not e.ok,
+        timeout=5000,
+    ).wait()
     assert window.context.session.state is SessionState.LOST
+    qtbot.waitUntil(lambda: "Reconnecting in" in window.connection.banner.message.text(), timeout=3000)
     port.cable.replug()
     qtbot.waitUntil(lambda: window.status.state.text() == "Connected", timeout=8000)
     # A reconnected controller may be another one: its parameter file is read again.

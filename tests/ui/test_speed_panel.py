@@ -96,7 +96,7 @@ def test_outside_debug_mode_the_controls_are_disabled(qtbot, studio) -> None:
     assert not panel.controls["VE"].isEnabled()
     assert not panel.apply_preset.isEnabled()
     panel.controls["VE"].commit()
-    qtbot.wait(50)
+    studio.round_trip()
     assert _sets(studio, "VE") == []
 
 

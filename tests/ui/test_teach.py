@@ -99,7 +99,7 @@ def test_teach_needs_debug_mode(qtbot, studio) -> None:
     qtbot.waitUntil(lambda: studio.session.mode is not None, timeout=5000)
     assert not panel.teach_action.isEnabled()
     panel.teach_action.trigger()
-    qtbot.wait(50)
+    studio.round_trip()
     assert studio.traffic.count("0") == 0
 
 

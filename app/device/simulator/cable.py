@@ -5,6 +5,7 @@ back (`replug`)."""
 
 from __future__ import annotations
 
+import math
 import random
 import threading
 import time
@@ -64,10 +65,15 @@ class _Wire:
 
     def unsent(self, now: float) -> int:
         """Bytes still in the transmit buffer (not yet clocked out onto the line)."""
-        return sum(1 for sent, _, _ in self._queue if sent > now)
+        if self._byte_time == 0.0 or not self._queue:
+            return 0
+        # Those not yet out are the last ones queued, one byte time apart: no need to walk the queue.
+        waiting = math.ceil((self._last_out - now) / self._byte_time - 1e-9)
+        return min(len(self._queue), max(0, waiting))
 
     def clear(self) -> None:
         self._queue.clear()
+        self._last_out = float("-inf")
 
 
 class SimCable:
@@ -185,26 +191,35 @@ class SimCable:
             wire = self._to_controller
             batch = bytearray()  # without pacing the controller takes the bytes in one go
             sent = 0
-            for byte in data:
-                while wire.unsent(time.monotonic()) >= TX_BUFFER_BYTES:
-                    left = None if deadline is None else deadline - time.monotonic()
-                    if left is not None and left <= 0:
-                        raise SerialTimeoutException("Write timeout")
-                    if self._cancel_write:
-                        return sent
-                    self._changed.wait(PUMP_PERIOD_S if left is None else min(left, PUMP_PERIOD_S))
-                    self._check()
-                if not self._cross():
-                    self.controller.receive(bytes(batch))
-                    raise SerialException("device disconnected: the simulated cable was pulled")
-                sent += 1
-                value = self._dice_out.apply(byte)
-                if value is None:
-                    continue
-                if wire.immediate:
-                    batch.append(value)
-                else:
-                    wire.push(value, time.monotonic())
+            first = True
+            while True:
+                now = time.monotonic()
+                if not first and deadline is not None and now >= deadline:
+                    raise SerialTimeoutException("Write timeout")
+                first = False
+                # As much as the buffer takes, at once and stamped with one time, as a UART driver copies
+                # it: how soon the buffer fills, and so whether the timeout strikes, is the line's doing,
+                # never the speed of this loop on a loaded machine.
+                room = len(data) - sent if wire.immediate else TX_BUFFER_BYTES - wire.unsent(now)
+                for byte in data[sent : sent + max(0, room)]:
+                    if not self._cross():
+                        self.controller.receive(bytes(batch))
+                        raise SerialException("device disconnected: the simulated cable was pulled")
+                    sent += 1
+                    value = self._dice_out.apply(byte)
+                    if value is None:
+                        continue
+                    if wire.immediate:
+                        batch.append(value)
+                    else:
+                        wire.push(value, now)
+                if sent == len(data):
+                    break
+                if self._cancel_write:
+                    return sent
+                left = None if deadline is None else max(0.0, deadline - time.monotonic())
+                self._changed.wait(PUMP_PERIOD_S if left is None else min(left, PUMP_PERIOD_S))
+                self._check()
             if batch:
                 self.controller.receive(bytes(batch))
             return sent

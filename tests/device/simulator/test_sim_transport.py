@@ -54,9 +54,10 @@ def test_a_blocking_read_ends_with_cancel_read(sim: serial.SerialBase) -> None:
     reader = threading.Thread(target=lambda: got.append(sim.read(10)))
     reader.start()
     sim.write(b"\x05")
-    time.sleep(0.02)
-    sim.cancel_read()
-    reader.join(timeout=2.0)
+    deadline = time.monotonic() + 2.0
+    while reader.is_alive() and time.monotonic() < deadline:  # the reader may not be blocked yet: again
+        sim.cancel_read()
+        reader.join(timeout=0.01)
     assert not reader.is_alive()
     assert got == [bytes([IDLE])]
 
