@@ -10,7 +10,7 @@ from PySide6.QtWidgets import QLabel, QSizePolicy, QStyleOption, QWidget
 class ElidedLabel(QLabel):
     """`text()` keeps the whole text; only the painting is cut short with "…". Wanting its whole width but
     needing only `min_chars` characters, it takes what the layout can give. Where the text is cut, the
-    tooltip shows all of it, unless the owner set a tooltip of its own (`setToolTip`)."""
+    tooltip shows all of it, above the owner's own tooltip (`setToolTip`) where there is one."""
 
     def __init__(self, text: str = "", parent: QWidget | None = None, min_chars: int = 8) -> None:
         super().__init__(text, parent)
@@ -33,8 +33,9 @@ class ElidedLabel(QLabel):
     def paintEvent(self, event: QPaintEvent) -> None:
         rect = self.contentsRect()
         text = self.fontMetrics().elidedText(self.text(), Qt.TextElideMode.ElideRight, rect.width())
-        # Shown whole where it is cut, the owner's own tooltip where it has one.
-        super().setToolTip(self._own_tooltip or (self.text() if text != self.text() else ""))
+        # Shown whole where it is cut, before the owner's own tooltip where it has one.
+        whole = self.text() if text != self.text() and self.text() not in self._own_tooltip else ""
+        super().setToolTip("\n".join(part for part in (whole, self._own_tooltip) if part))
         painter = QPainter(self)
         option = QStyleOption()
         option.initFrom(self)

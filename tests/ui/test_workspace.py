@@ -17,6 +17,7 @@ from app.device.simulator.tcp_server import TcpServer
 from app.ui import settings as keys
 from app.ui.layouts import Layout
 from app.ui.main_window import MainWindow
+from app.widgets.elided_label import ElidedLabel
 from app.widgets.jog_pad import JogKey
 
 LAPTOP = (1366, 697)  # the client area of a 1366x768 screen at 100 % with Windows's taskbar
@@ -174,3 +175,17 @@ def test_the_connect_bar_shows_the_socket_in_use_and_its_loss_fits(
     _settle()
     assert window.width() == width
     assert bar.ports.currentText() == url  # still the port to reconnect to
+
+
+def test_an_elided_label_shows_its_whole_text_in_the_tooltip(qtbot) -> None:
+    label = ElidedLabel("Parameters: not confirmed for this controller (file Parameter.ini)")
+    qtbot.addWidget(label)
+    label.setToolTip("Parameter file C:/robot/Parameter.ini")
+    label.resize(label.minimumSizeHint().width(), label.minimumSizeHint().height())
+    label.grab()  # paints it
+    assert label.elided()
+    assert label.toolTip() == f"{label.text()}\nParameter file C:/robot/Parameter.ini"
+    label.resize(label.sizeHint().width() + 10, label.sizeHint().height())
+    label.grab()
+    assert not label.elided() and label.toolTip() == "Parameter file C:/robot/Parameter.ini"
+    assert label.minimumSizeHint().width() < label.sizeHint().width() / 4  # it never asks for its whole text
