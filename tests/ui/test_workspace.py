@@ -21,6 +21,7 @@ from app.widgets.elided_label import ElidedLabel
 from app.widgets.jog_pad import JogKey
 
 LAPTOP = (1366, 697)  # the client area of a 1366x768 screen at 100 % with Windows's taskbar
+FULL_HD_150 = (1280, 649)  # 1920x1080 at 150 %: logical 1280x720, less the title bar and the taskbar
 
 
 @pytest.fixture
@@ -72,10 +73,11 @@ def test_the_minimum_size_fits_a_laptop_in_every_layout(window: MainWindow) -> N
         assert window.layouts.actions[layout].isChecked()
 
 
-def test_jog_stop_console_and_status_bar_are_on_a_laptop_screen(window: MainWindow) -> None:
-    window.resize(*LAPTOP)
+@pytest.mark.parametrize("client", [LAPTOP, FULL_HD_150])
+def test_jog_stop_console_and_status_bar_are_on_a_laptop_screen(window: MainWindow, client) -> None:
+    window.resize(*client)
     _settle()
-    assert window.size().toTuple() == LAPTOP  # nothing asked for more
+    assert window.size().toTuple() == client  # nothing asked for more
     pad = window.jog_panel.pad
     for joint in range(1, 7):
         for sign in (-1, +1):
@@ -85,7 +87,11 @@ def test_jog_stop_console_and_status_bar_are_on_a_laptop_screen(window: MainWind
     assert _fully_shown(window.statusBar())
     assert _fully_shown(window.parameter_source)  # the status bar's widgets are elided, not pushed out
     assert _fully_shown(window.status.state)
-    assert _fully_shown(window.position_panel.teach_button)
+    teach = window.position_panel.teach_button
+    if client == FULL_HD_150:  # the Position dock is shorter than its panel there: Teach is a scroll away
+        window.docks["position_dock"].widget().ensureWidgetVisible(teach)
+        _settle()
+    assert _fully_shown(teach)
     assert _fully_shown(window.program_text)
 
 
