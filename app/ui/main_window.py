@@ -196,6 +196,12 @@ class MainWindow(QMainWindow):
         self.toolbar.setObjectName("connection_toolbar")
         self.toolbar.addWidget(self.connect_bar)
         self.toolbar.addAction(self.estop_action)
+        # In every layout, also where the Device dock with the big button is behind another tab.
+        estop_button = self.toolbar.widgetForAction(self.estop_action)
+        estop_button.setObjectName("toolbar_emergency_stop")
+        estop_button.setStyleSheet(
+            "QToolButton { background: #c62828; color: white; font-weight: bold; padding: 4px 10px; }"
+        )
 
         self.layout_toolbar = self.addToolBar(self.tr("Layouts"))
         self.layout_toolbar.setObjectName("layout_toolbar")

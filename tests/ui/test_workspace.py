@@ -195,3 +195,12 @@ def test_an_elided_label_shows_its_whole_text_in_the_tooltip(qtbot) -> None:
     label.grab()
     assert not label.elided() and label.toolTip() == "Parameter file C:/robot/Parameter.ini"
     assert label.minimumSizeHint().width() < label.sizeHint().width() / 4  # it never asks for its whole text
+
+
+def test_the_emergency_stop_is_on_screen_in_every_layout(window: MainWindow) -> None:
+    button = window.toolbar.widgetForAction(window.estop_action)
+    assert button.objectName() == "toolbar_emergency_stop" and "#c62828" in button.styleSheet()
+    for action in window.layouts.actions.values():
+        action.trigger()
+        QCoreApplication.processEvents()
+        assert button.isVisible() and button.visibleRegion().boundingRect().size() == button.size()
