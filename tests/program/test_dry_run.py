@@ -11,6 +11,8 @@ from app.program.parser import parse_program
 from app.robot.kinematics import make_kinematics
 from app.robot.params.document import vendor_parameters
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 PARAMS = vendor_parameters()
 KIN = make_kinematics(PARAMS)
 

@@ -9,6 +9,8 @@ import pytest
 from app.program.arc import arc_path
 from app.robot.kinematics.base import Pose
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 # the vendor's example: current point, G22, G23
 START = Pose(200, 0, 200, -180, 150, 0)
 SECOND = Pose(300, 100, 200, -180, 150, 90)

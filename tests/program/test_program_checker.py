@@ -15,6 +15,8 @@ from app.robot.kinematics.base import Kinematics
 from app.robot.params.document import vendor_parameters
 from app.robot.params.model import JointLimit, RobotParameters
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 PARAMS = (
     vendor_parameters()
 )  # J1 ±175, J2 ±90, J3 −180…30, J4 ±175, J5 ±120, J6 ±359; power-on 0 0 −90 0 −90 0

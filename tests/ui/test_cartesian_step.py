@@ -18,6 +18,8 @@ from app.robot.kinematics.orientation import axis_angle, matrix_from_abc
 from app.ui.jog_panel import JogPanel, cartesian_step_pose
 from app.widgets.jog_pad import JogKey, JogMode
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 ON_LINE_MM = 0.5
 # From `JOGGED`, a 10° B turn run as one joint move drifts the TCP 0.27 mm, an A turn 0.017 mm (a C turn is
 # J6 alone either way); turned about the tool point a degree at a time, it stays within 5 µm.

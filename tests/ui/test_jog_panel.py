@@ -18,6 +18,8 @@ from app.ui.hold_jog import HoldState
 from app.ui.jog_panel import JogPanel
 from app.widgets.jog_pad import JogKey, JogMode
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 J1_PLUS = JogKey(1, +1)
 J2_PLUS = JogKey(2, +1)
 

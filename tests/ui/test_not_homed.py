@@ -18,6 +18,8 @@ from app.ui.jog_panel import JogPanel
 from app.ui.position_panel import PositionPanel
 from app.widgets.jog_pad import JogKey, JogMode
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 X_PLUS = JogKey(CartesianAxis.X, +1)
 Z_MINUS = JogKey(CartesianAxis.Z, -1)
 J2_PLUS = JogKey(2, +1)

@@ -13,6 +13,8 @@ from PySide6.QtCore import Qt
 from app.device.messages import Mode, TeachForm
 from app.ui.position_panel import PositionPanel
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 
 @pytest.fixture
 def studio(qtbot, tmp_path) -> Iterator[MotionStudio]:

@@ -13,6 +13,8 @@ from app.device.messages import TeachForm
 from app.ui.position_panel import PositionPanel
 from app.ui.teach_action import insert_taught_line
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 POWER_ON_JOINT_LINE = "G00 J1=0.000 J2=0.000 J3=-90.000 J4=0.000 J5=-90.000 J6=0.000"
 POWER_ON_CARTESIAN_LINE = "G20 X=368.000 Y=0.000 Z=438.500 A=0.000 B=180.000 C=0.000 D=0.000"
 

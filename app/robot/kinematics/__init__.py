@@ -5,6 +5,7 @@ from app.robot.kinematics.backends import (
     Backend,
     BackendUnavailable,
     available_backends,
+    forced_backend,
     make_kinematics,
 )
 from app.robot.kinematics.base import CartesianAxis, IkResult, Kinematics, Pose
@@ -18,5 +19,6 @@ __all__ = [
     "Kinematics",
     "Pose",
     "available_backends",
+    "forced_backend",
     "make_kinematics",
 ]

@@ -10,6 +10,8 @@ from sim_wire import debug, lines, teach, upload, vendor_body, vendor_value, wit
 from app.robot.kinematics import make_kinematics
 from app.robot.params.document import ParamDocument
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 
 def cartesian_of(line: str) -> dict[str, float]:
     assert line.startswith("G20 "), line

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import os
 from collections.abc import Callable
 
 import numpy as np
 import pytest
 
-from app.robot.kinematics import BACKEND_VARIABLE, Kinematics, available_backends, make_kinematics
+from app.robot.kinematics import Kinematics, available_backends, forced_backend, make_kinematics
 from app.robot.params.document import vendor_parameters
 from app.robot.params.model import RobotParameters
 
@@ -17,7 +16,7 @@ JointSampler = Callable[[int, int], np.ndarray]
 
 def backends_under_test() -> list[str]:
     """Every backend that works here, or only the one that ROBOTANNO_KINEMATICS forces (CI runs both)."""
-    forced = os.environ.get(BACKEND_VARIABLE, "").strip().lower()
+    forced = forced_backend().lower()
     return [forced] if forced else available_backends()
 
 

@@ -17,6 +17,8 @@ from app.robot.kinematics import (
 )
 from app.robot.params.model import RobotParameters
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 Sampler = Callable[[int, int], np.ndarray]
 POWER_ON = (0.0, 0.0, -90.0, 0.0, -90.0, 0.0)
 needs_pinocchio = pytest.mark.skipif(
@@ -56,6 +58,18 @@ def test_unknown_backend_names_the_choices(
         monkeypatch.setenv(BACKEND_VARIABLE, "eigen")
     with pytest.raises(ValueError, match="pinocchio, numpy"):
         make_kinematics(params, "eigen" if where == "argument" else None)
+
+
+def test_numpy_in_the_environment_runs_everything_as_without_pinocchio(
+    params: RobotParameters, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv(BACKEND_VARIABLE, "numpy")
+    assert available_backends() == ["numpy"]
+    assert make_kinematics(params).name == "numpy"
+    with pytest.raises(BackendUnavailable, match="switched off here by ROBOTANNO_KINEMATICS=numpy"):
+        make_kinematics(params, "pinocchio")
+    monkeypatch.setenv(BACKEND_VARIABLE, "pinocchio")
+    assert available_backends()[-1] == "numpy"  # insisting on Pinocchio does not switch NumPy off
 
 
 def test_without_pinocchio_numpy_runs(params: RobotParameters, monkeypatch: pytest.MonkeyPatch) -> None:

@@ -13,6 +13,8 @@ import pytest
 from app.resources import vendor_parameter_ini
 from app.robot.kinematics import available_backends, cli
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 
 def run(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(prog="app")

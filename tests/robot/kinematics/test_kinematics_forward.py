@@ -11,6 +11,8 @@ import pytest
 from app.robot.kinematics import Kinematics
 from app.robot.params.model import DH, RobotParameters
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 POWER_ON = (0.0, 0.0, -90.0, 0.0, -90.0, 0.0)
 
 

@@ -17,6 +17,8 @@ from app.robot.kinematics.geometry import ArmGeometry
 from app.robot.kinematics.orientation import matrix_from_abc
 from app.robot.params.model import DH, JointLimit, RobotParameters
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 Sampler = Callable[[int, int], np.ndarray]
 POWER_ON = (0.0, 0.0, -90.0, 0.0, -90.0, 0.0)
 

@@ -12,6 +12,8 @@ from app.robot.kinematics import CartesianAxis, Kinematics, make_kinematics
 from app.robot.kinematics.orientation import matrix_from_abc
 from app.robot.params.model import JointLimit, RobotParameters
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 START = (10.0, 20.0, -80.0, 30.0, -60.0, 40.0)
 POWER_ON = (0.0, 0.0, -90.0, 0.0, -90.0, 0.0)
 UNIT = {CartesianAxis.X: (1.0, 0.0, 0.0), CartesianAxis.Y: (0.0, 1.0, 0.0), CartesianAxis.Z: (0.0, 0.0, 1.0)}

@@ -15,6 +15,8 @@ from app.robot.kinematics.orientation import (
     rotation_about,
 )
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 
 def rz(deg: float) -> np.ndarray:
     c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))

@@ -13,6 +13,8 @@ from app.robot.kinematics.orientation import axis_angle, matrix_from_abc
 from app.robot.kinematics.segment import LINE_POINTS_MAX, Obstacle, follow_line, line_path
 from app.robot.params.model import RobotParameters
 
+pytestmark = pytest.mark.kinematics  # on the backend in use: scripts/test.sh runs it on NumPy too
+
 POWER_ON = (0.0, 0.0, -90.0, 0.0, -90.0, 0.0)
 MAX_JUMP_DEG = 30.0
 
