@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import itertools
 import logging
-import queue
 import threading
+from collections import deque
 from collections.abc import Callable
 from concurrent.futures import Future
 from dataclasses import dataclass, field
@@ -67,37 +67,53 @@ class JobRunner:
         self._emit_to = emit
         self._faults = faults if faults is not None else FaultWatch(_log)
         self._ids = itertools.count(1)
-        self._queue: queue.Queue[tuple[Job, Callable[[Job], Any]] | None] = queue.Queue()
+        # One lock over the queue and the running job: a job is always in one of them (or done), so that
+        # cancel_all never misses one being handed from the queue to the worker.
+        self._lock = threading.Condition()
+        self._queue: deque[tuple[Job, Callable[[Job], Any]]] = deque()
+        self._stopping = False
         self._current: Job | None = None
         self._thread = threading.Thread(target=self._loop, name="session-jobs", daemon=True)
         self._thread.start()
 
     def submit(self, kind: JobKind, work: Callable[[Job], Any]) -> Job:
         job = Job(next(self._ids), kind)
-        self._queue.put((job, work))
+        with self._lock:
+            stopped = self._stopping
+            if not stopped:
+                self._queue.append((job, work))
+                self._lock.notify_all()
+        if stopped:  # the session is closed: the job would wait for ever
+            job.cancel()
+            self._finish(job, JobCancelled(Text(f"{kind.value} cancelled", "已取消")))
         return job
+
+    @property
+    def running_kind(self) -> JobKind | None:
+        """The kind of the job running now; None between jobs."""
+        with self._lock:
+            return None if self._current is None else self._current.kind
 
     def progress(self, job: Job, done: int, total: int) -> None:
         self._emit(JobProgress(job.id, job.kind, done, total))
 
     def cancel_all(self) -> None:
         """Cancel the running job and everything queued (after an emergency stop or a lost port)."""
-        current = self._current
-        if current is not None:
-            current.cancel()
-        while True:
-            try:
-                item = self._queue.get_nowait()
-            except queue.Empty:
-                break
-            if item is not None:
-                job, _ = item
+        with self._lock:
+            if self._current is not None:
+                self._current.cancel()
+            queued = [job for job, _ in self._queue]
+            self._queue.clear()
+            for job in queued:
                 job.cancel()
-                self._finish(job, JobCancelled(Text(f"{job.kind.value} cancelled", "已取消")))
+        for job in queued:  # outside the lock: the emit runs the session's listener
+            self._finish(job, JobCancelled(Text(f"{job.kind.value} cancelled", "已取消")))
 
     def stop(self, timeout: float = 2.0) -> None:
+        with self._lock:
+            self._stopping = True  # first: a job submitted from here on is cancelled, never left queued
+            self._lock.notify_all()
         self.cancel_all()
-        self._queue.put(None)
         if threading.current_thread() is not self._thread:
             self._thread.join(timeout)
 
@@ -107,15 +123,25 @@ class JobRunner:
         except Exception as exc:
             self._faults.caught("job runner: emit", exc)
 
+    def _next(self) -> tuple[Job, Callable[[Job], Any]] | None:
+        """The next job, made the running one in the same step as it leaves the queue."""
+        with self._lock:
+            while not self._queue and not self._stopping:
+                self._lock.wait()
+            if self._stopping:
+                return None
+            item = self._queue.popleft()
+            self._current = item[0]
+            return item
+
     def _loop(self) -> None:
-        while (item := self._queue.get()) is not None:
+        while (item := self._next()) is not None:
             try:
                 self._run(*item)
             except Exception as exc:  # a bug here must not leave every later job waiting forever
                 self._faults.caught("job runner", exc)
 
     def _run(self, job: Job, work: Callable[[Job], Any]) -> None:
-        self._current = job
         try:
             if job.cancelled:
                 raise JobCancelled(Text(f"{job.kind.value} cancelled", "已取消"))
@@ -126,7 +152,8 @@ class JobRunner:
             job.future.set_result(result)
             self._emit(JobFinished(job.id, job.kind, True))
         finally:
-            self._current = None
+            with self._lock:
+                self._current = None
 
     def _finish(self, job: Job, exc: Exception) -> None:
         if not job.future.done():

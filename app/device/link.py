@@ -14,7 +14,7 @@ import logging
 import threading
 import time
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from enum import Enum
 from typing import TypeVar
@@ -154,7 +154,14 @@ class Link:
     def send_urgent(self, data: bytes, origin: Origin = Origin.USER, *, discard_queued: bool = False) -> None:
         """Stop or emergency-stop bytes: written before anything queued. `discard_queued` drops the queue
         (motion requested before an emergency stop must not follow it)."""
-        item = _Outgoing(data, origin, next(self._tickets), urgent=True)
+        self.send_urgent_many((data,), origin, discard_queued=discard_queued)
+
+    def send_urgent_many(
+        self, parts: Sequence[bytes], origin: Origin = Origin.USER, *, discard_queued: bool = False
+    ) -> None:
+        """Several urgent messages queued in one step, so that they go out back to back: nothing another
+        thread sends meanwhile gets between them (an emergency stop's stop, 0x10 and 0x18)."""
+        items = [_Outgoing(data, origin, next(self._tickets), urgent=True) for data in parts]
         with self._lock:
             if self._closing or self._lost_reported:
                 return
@@ -163,7 +170,7 @@ class Link:
                     queued.cancelled = True
                     queued.done.set()
                 self._queue.clear()
-            self._urgent.append(item)
+            self._urgent.extend(items)
             self._lock.notify_all()
 
     def cancel(self, ticket: int) -> None:

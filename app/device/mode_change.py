@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 
 from app.device import conventions, protocol
 from app.device.jobs import Job, JobFailed
-from app.device.link import Origin
+from app.device.link import Link, Origin
 from app.device.messages import ControlByte, Mode
 from app.findings import Text
 
@@ -40,14 +40,15 @@ def change_mode(session: Session, job: Job, target: Mode) -> Mode:
     link = session.require_link()
     if target is Mode.FILE:
         session.suspend_polling(job)
-        link.send(protocol.control(ControlByte.FILE), Origin.USER)
-        if session.ask_mode(job, _FILE_SILENCE_S) is not None:  # file mode is silent to 0x05
+        try:  # polling resumes also where the job is cancelled or fails here
+            _send_mode_byte(job, link, ControlByte.FILE)
+            if session.ask_mode(job, _FILE_SILENCE_S) is not None:  # file mode is silent to 0x05
+                raise JobFailed(Text("the controller did not enter file mode", "控制器没有进入文件模式"))
+            session.note_mode(Mode.FILE)
+        finally:
             session.resume_polling()
-            raise JobFailed(Text("the controller did not enter file mode", "控制器没有进入文件模式"))
-        session.note_mode(Mode.FILE)
-        session.resume_polling()
         return Mode.FILE
-    link.send(protocol.control(ControlByte(target.value)), Origin.USER)
+    _send_mode_byte(job, link, ControlByte(target.value))
     # Reset may be over (and back in idle) before the first 0x05.
     wanted = {target, Mode.IDLE} if target is Mode.RESET else {target}
     reached = _await_mode(session, job, wanted, conventions.MODE_CONFIRM_TIMEOUT_S)
@@ -73,7 +74,7 @@ def _leave(session: Session, job: Job, current: Mode) -> None:
         link.send_urgent(protocol.control(ControlByte.STOP), Origin.USER)
         deadline = time.monotonic() + _LEAVE_TIMEOUT_S
         while time.monotonic() < deadline:
-            link.send(protocol.control(ControlByte.IDLE), Origin.USER)
+            _send_mode_byte(job, link, ControlByte.IDLE)
             if session.ask_mode(job, _RETRY_S) is Mode.IDLE:
                 return
             job.check_cancelled()
@@ -83,7 +84,7 @@ def _leave(session: Session, job: Job, current: Mode) -> None:
                 f"发送停止和 0x10 后控制器仍处于 {current.name} 模式",
             )
         )
-    link.send(protocol.control(ControlByte.IDLE), Origin.USER)
+    _send_mode_byte(job, link, ControlByte.IDLE)
     if current is Mode.FILE:
         session.note_mode(None)  # 0x05 answers again from here on
     if _await_mode(session, job, {Mode.IDLE}, conventions.MODE_CONFIRM_TIMEOUT_S) is None:
@@ -93,6 +94,12 @@ def _leave(session: Session, job: Job, current: Mode) -> None:
                 f"控制器没有退出 {current.name} 模式",
             )
         )
+
+
+def _send_mode_byte(job: Job, link: Link, byte: ControlByte) -> None:
+    # An emergency stop cancels the job: a mode byte sent after it would undo its 0x10 (or start a mode).
+    job.check_cancelled()
+    link.send(protocol.control(byte), Origin.USER)
 
 
 def _await_mode(session: Session, job: Job, wanted: set[Mode], timeout: float) -> Mode | None:

@@ -84,8 +84,9 @@ class TrustWatch:
             return self._set(PositionTrust.TRUSTED)
 
     def connected_afresh(self) -> PositionTrust | None:
-        """A new connection: trusted, as before this watch existed. The host cannot know what happened to
-        the controller while it was not connected; a reconnection after a loss keeps what it knew."""
+        """A new connection: a homing run seen on the last one is not followed any more. "Not homed" stays:
+        disconnecting does not make counters true that restarted wherever the arm stood (only homing or the
+        technician's confirmation does); a new watch (a new session) starts trusted."""
         with self._lock:
             self._homing_clean = False
-            return self._set(PositionTrust.TRUSTED)
+            return None

@@ -4,7 +4,10 @@ A query (`0x05`, `P=NAME`) is answered by the first reply of its kind that no ea
 is still waiting for: the controller answers in the order it was asked. So the session counts, per
 kind, the queries sent and not yet answered (the poller's, the console's and the jobs' alike), and a job
 takes the (count + 1)-th reply of its kind after its mark. A job that gave up leaves its count standing,
-so that its late reply is taken by nobody rather than by the next query of the same name.
+so that its late reply is taken by nobody rather than by the next query of the same name. Value queries
+(`P=`) that will not be answered are not waited for: those sent while the controller ignores lines (idle,
+file, reset) are not counted, and the counts are forgotten on entering those modes and by an emergency stop
+(which drops what is queued).
 """
 
 from __future__ import annotations
@@ -87,6 +90,11 @@ class OutstandingQueries:
         else:
             self._sent.pop(kind, None)
 
+    def forget_values(self) -> None:
+        """No reply will come to the `P=` queries sent so far (0x05 counts are kept)."""
+        for kind in [k for k in self._sent if k != MODE_QUERY]:
+            del self._sent[kind]
+
     def _pruned(self, kind: QueryKind) -> deque[float]:
         # A reply lost on the line (or a query the controller never answers, as in idle mode) would
         # otherwise make every later query of its kind wait for one reply too many, for good: after
@@ -126,6 +134,7 @@ class MessageLog:
         self._seq = 0
         self._cond = threading.Condition()
         self._outstanding = OutstandingQueries(forget_after_s)
+        self._values_answered = True  # whether `P=` queries are answered in the mode the session knows
 
     def mark(self) -> int:
         with self._cond:
@@ -147,7 +156,10 @@ class MessageLog:
         with self._cond:
             ahead: dict[QueryKind, int] = {}
             for kind in queries_in(data):
-                waiting = self._outstanding.sent(kind)
+                if kind == MODE_QUERY or self._values_answered:
+                    waiting = self._outstanding.sent(kind)
+                else:  # ignored by the controller: its reply would never come, and never count off
+                    waiting = self._outstanding.count(kind)
                 ahead.setdefault(kind, waiting)
             return Asked(self._seq, ahead, send(data))
 
@@ -159,6 +171,20 @@ class MessageLog:
         """The queries of `kind` (None: all) sent so far will not be answered (file mode, a new link)."""
         with self._cond:
             self._outstanding.forget(kind)
+
+    def forget_values(self) -> None:
+        """The `P=` queries sent so far will not be answered (an emergency stop dropped them)."""
+        with self._cond:
+            self._outstanding.forget_values()
+
+    def values_answered(self, answered: bool) -> None:
+        """Whether the controller answers `P=` in the mode the session now knows (debug, run, homing, not
+        known) or ignores it (idle, file, reset): then the counts so far are forgotten, and queries sent
+        meanwhile are not counted."""
+        with self._cond:
+            self._values_answered = answered
+            if not answered:
+                self._outstanding.forget_values()
 
     def since(self, mark: int) -> list[tuple[int, Message]]:
         """Messages after `mark`, with their sequence numbers, oldest first."""

@@ -48,6 +48,12 @@ from app.robot.params.model import RobotParameters
 
 M = TypeVar("M", bound=Message)  # the kind of reply a job waits for
 _log = logging.getLogger(__name__)
+# Jobs that write or read a file in file mode: only while one runs is file mode sure (and not polled).
+_TRANSFER_JOBS = frozenset({JobKind.UPLOAD, JobKind.READ_BACK, JobKind.READ_PARAMETERS})
+# Modes in which the controller ignores lines, so `P=` queries go unanswered (protocol.md section 2).
+_DEAF_TO_LINES = frozenset({Mode.IDLE, Mode.FILE, Mode.RESET})
+# What a 0x05 answer or a control byte can be; any other byte written in file mode is file text.
+_CONTROL_BYTES = frozenset(b.value for b in ControlByte if b is not ControlByte.STOP)
 
 
 @dataclass(frozen=True, slots=True)
@@ -81,6 +87,7 @@ class Session:
         self._missed = 0
         self._poll_outstanding = False
         self._poll_suspended = 0  # jobs that need the line quiet (file mode)
+        self._file_text_sent = False  # text written in file mode outside a transfer job (the console's)
         self._positions = PositionTracker()
         self._trust = TrustWatch()
         self._position_polling = False
@@ -140,6 +147,8 @@ class Session:
             if mode is self._mode:
                 return
             before, self._mode = self._mode, mode
+            self._file_text_sent = False
+            self.log.values_answered(mode not in _DEAF_TO_LINES)
         self._emit(ModeChanged(mode))
         self._emit_trust(self._trust.mode_seen(before, mode))
 
@@ -155,7 +164,7 @@ class Session:
                 self._detach_link()
                 self._set_state(SessionState.DISCONNECTED, "reconnecting")
             self._port = None
-            self._emit_trust(self._trust.connected_afresh())  # trusted, as before the trust existed
+            self._trust.connected_afresh()  # "not homed" stays: a new connection does not home the arm
             self._set_state(SessionState.CONNECTING)
             self._url = url
             self._encoding = encoding or self._options.encoding
@@ -208,7 +217,9 @@ class Session:
             self._poll_outstanding = False
             self._poll_suspended = 0
             self._mode = None
+            self._file_text_sent = False
             self._decoder = Decoder(self._encoding)
+        self.log.values_answered(True)  # the mode is not known: debug, run and homing answer `P=`
         self.log.forget()  # nothing sent on the last link will be answered on this one
         self._positions.forget()
         self._set_state(SessionState.ONLINE)
@@ -260,6 +271,13 @@ class Session:
         self._emit(TrafficPassed(traffic))
         if traffic.direction is Direction.OUT:
             # Every byte the host writes passes here (e-stop, mode changes, the console's raw bytes).
+            if (
+                self._mode is Mode.FILE
+                and traffic.origin is not Origin.POLL
+                and any(byte not in _CONTROL_BYTES for byte in traffic.data)
+                and not self._transfer_running()
+            ):
+                self._file_text_sent = True  # a file typed by hand may be under way: see _polling_active
             params = self.parameters
             changed = self._trust.sent(traffic.data, params is None or params.soft_reset_enabled)
             if changed is PositionTrust.NOT_HOMED:
@@ -294,9 +312,18 @@ class Session:
         return (
             self._state.is_open
             and self._link is not None
-            and self._mode is not Mode.FILE
             and self._poll_suspended == 0
+            and (self._mode is not Mode.FILE or self._file_mode_polled())
         )
+
+    def _file_mode_polled(self) -> bool:
+        """0x05 goes unanswered in file mode, but an answer shows that the controller has left it (its own
+        buttons, the console's 0x10). Not while a transfer runs, nor once text was written there outside
+        one (a file typed in the console): a 0x05 must never land inside a file's body."""
+        return not self._file_text_sent and not self._transfer_running()
+
+    def _transfer_running(self) -> bool:
+        return self._jobs.running_kind in _TRANSFER_JOBS
 
     def _send_query(self, origin: Origin) -> None:
         self.send(protocol.control(ControlByte.QUERY), origin)
@@ -324,6 +351,12 @@ class Session:
     def _poll_mode(self) -> None:
         with self._lock:
             if not self._polling_active():
+                return
+            if self._mode is Mode.FILE:
+                # Silence is file mode's answer: neither counted as a query nor missed as a poll.
+                link = self._link
+                if link is not None:
+                    link.send(protocol.control(ControlByte.QUERY), Origin.POLL)
                 return
             if self._poll_outstanding:
                 self._missed += 1
@@ -366,8 +399,12 @@ class Session:
         with self._lock:
             self._poll_suspended += 1
         deadline = time.monotonic() + settle
-        while self.log.unanswered(MODE_QUERY) and time.monotonic() < deadline:
-            self.wait_for(job, _is_mode_report, self.log.mark(), 0.05)
+        try:
+            while self.log.unanswered(MODE_QUERY) and time.monotonic() < deadline:
+                self.wait_for(job, _is_mode_report, self.log.mark(), 0.05)
+        except BaseException:  # cancelled: polling must not stay suspended for good
+            self.resume_polling()
+            raise
         with self._lock:
             self._poll_outstanding = False
             self.log.forget(MODE_QUERY)  # a reply lost on the line must not hold up the next wait
@@ -438,15 +475,30 @@ class Session:
         """Ahead of everything queued (which is dropped; running jobs are cancelled): the stop of the current
         mode, 0x10, and 0x18 only in addition where the parameter file has `_flagSoftRst=1`, since 0x18
         alone stops nothing on a board without the o14 relay (the table is in `emergency_stop.py`).
+        Without 0x18, run and homing mode (and a mode not known) are then left for idle by a mode change:
+        the 0x10 right after the pause is ignored while the arm brakes, and Continue would restart it.
         Returns what was sent, in order; nothing when not connected."""
         link = self._link
         if link is None or not link.is_open:
             return ()
+        transfer = self._transfer_running()  # before the cancel, which ends it
         self._jobs.cancel_all()
+        mode = self._mode
+        if mode is Mode.FILE and not transfer:
+            # Only a transfer keeps the controller in file mode; without one it may have left it by other
+            # means (the console's 0x10 then 0x13, its own buttons) and be running: send every stop.
+            mode = None
         params = self.parameters
-        parts = emergency_stop_parts(self._mode, params is not None and params.soft_reset_enabled)
-        for index, part in enumerate(parts):
-            link.send_urgent(part.wire, Origin.USER, discard_queued=index == 0)
+        soft_reset = params is not None and params.soft_reset_enabled
+        parts = emergency_stop_parts(mode, soft_reset)
+        # In one step: nothing another thread sends may get between the parts.
+        link.send_urgent_many([part.wire for part in parts], Origin.USER, discard_queued=True)
+        # Value queries dropped from the queue (or wiped by a soft reset) will not be answered.
+        self.log.forget_values()
+        if mode is None and self._mode is Mode.FILE:
+            self.note_mode(None)  # not known: polls and the mode change below ask it
+        if not soft_reset and mode in (Mode.RUN, Mode.HOMING, None):
+            self.set_mode(Mode.IDLE)  # 0x30 again, then 0x10 until 0x05 reports idle (mode_change.py)
         return parts
 
     def confirm_power_on_pose(self) -> bool:

@@ -62,16 +62,17 @@ def advance(bench: SimSession, seconds: float) -> None:
 
 
 def emergency_stop(bench: SimSession) -> bytes:
-    """Presses the stop; returns the bytes written since, polls left out, once they have arrived."""
+    """Presses the stop; returns the first messages written since, one per part, polls left out, once they
+    have arrived. (Without 0x18, a mode change to idle follows the stop in run and homing mode.)"""
     before = len(bench.events.traffic_out())
 
-    def written() -> bytes:
-        return b"".join(t.data for t in bench.events.traffic_out()[before:] if t.origin is not Origin.POLL)
+    def written() -> list[bytes]:
+        return [t.data for t in bench.events.traffic_out()[before:] if t.origin is not Origin.POLL]
 
     parts = bench.session.emergency_stop()
-    assert wait_until(lambda: len(written()) >= len(b"".join(part.wire for part in parts)))
+    assert wait_until(lambda: len(written()) >= len(parts))
     assert bench.controller.wait_received(len(bench.events.sent()), 5.0)
-    return written()
+    return b"".join(written()[: len(parts)])
 
 
 def joints_come_to_rest(bench: SimSession) -> tuple[float, ...]:
@@ -157,8 +158,9 @@ def test_a_program_in_run_mode_is_stopped(bench: SimSession) -> None:
     assert wire == STOP + IDLE + (SOFT_RESET if soft_reset_enabled(bench) else b"")
     joints_come_to_rest(bench)
     if not soft_reset_enabled(bench):
-        # 0x10 right after the pause is ignored while the arm decelerates: paused in run mode, not moving.
-        assert controller.mode is Mode.RUN and controller.paused
+        # 0x10 right after the pause is ignored while the arm decelerates; the mode change that follows
+        # the stop repeats it until idle (test_emergency_stop_modes.py).
+        assert wait_until(lambda: controller.mode is Mode.IDLE)
     check_reset_or_not(bench, moved[0])
 
 
@@ -298,13 +300,15 @@ def test_confirming_the_power_on_pose_sets_the_counters_and_trusts_them(tmp_path
         session.close()
 
 
-def test_connecting_afresh_trusts_the_counters(tmp_path) -> None:
+def test_connecting_afresh_keeps_not_homed(tmp_path) -> None:
     bench = open_bench(tmp_path, 1)
     session = bench.session
     try:
         emergency_stop(bench)
         assert wait_until(lambda: session.position_trust is PositionTrust.NOT_HOMED)
         session.connect(f"sim://?state={tmp_path}&clock=manual").result(5)
-        assert session.position_trust is PositionTrust.TRUSTED
+        # The counters restarted wherever the arm stood; a new connection does not home it.
+        assert session.position_trust is PositionTrust.NOT_HOMED
+        assert [e.trust for e in bench.events.of(PositionTrustChanged)] == [PositionTrust.NOT_HOMED]
     finally:
         session.close()

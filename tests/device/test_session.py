@@ -54,17 +54,20 @@ def test_leaving_run_mode_sends_stop_first(sim) -> None:
     assert controller.mode is Mode.IDLE
 
 
-def test_file_mode_suspends_polling(sim) -> None:
+def test_file_mode_is_polled_without_a_fault(sim) -> None:
     session, events, controller = sim.session, sim.events, sim.controller
     session.set_mode(Mode.FILE).result(5)
     assert controller.mode is Mode.FILE
     count = events.sent().count(b"\x05")
     witness = PollWitness(poll_hz=20.0)  # as the session's
     try:
-        witness.wait_polls(4)  # three poll periods and more: none may go out
+        witness.wait_polls(4)  # three poll periods and more: past UNANSWERED_POLLS_LIMIT
     finally:
         witness.close()
-    assert events.sent().count(b"\x05") == count
+    # Polled outside a transfer (an answer would show that the controller left file mode: test_emergency_
+    # stop_modes.py, also for "none during a transfer"), but 0x05 goes unanswered there: no poll missed.
+    assert events.sent().count(b"\x05") > count
+    assert session.mode is Mode.FILE and session.health[1] == 0
     assert session.state is SessionState.ONLINE
     session.set_mode(Mode.IDLE).result(5)
     assert wait_until(lambda: events.sent().count(b"\x05") > count + 2)

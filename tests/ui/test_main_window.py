@@ -85,17 +85,20 @@ def test_run_to_idle_goes_through_stop(qtbot, window: MainWindow, tmp_path, traf
     assert after[0] == b"0" and b"\x10" in after
 
 
-def test_file_mode_suspends_polling(qtbot, window: MainWindow, tmp_path, traffic) -> None:
+def test_file_mode_is_polled_without_a_fault(qtbot, window: MainWindow, tmp_path, traffic) -> None:
     _connect_sim(qtbot, window, tmp_path)
     window.mode_buttons.button(Mode.FILE).click()
     qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.FILE).isChecked(), timeout=5000)
     polls = traffic.count(b"\x05")
     witness = PollWitness(conventions.POLL_HZ_DEFAULT)  # the window's session polls at this rate
     try:
-        qtbot.waitUntil(witness.after(3), timeout=10_000)  # two poll periods and more: none may go out
+        qtbot.waitUntil(witness.after(4), timeout=10_000)  # past UNANSWERED_POLLS_LIMIT poll periods
     finally:
         witness.close()
-    assert traffic.count(b"\x05") == polls
+    # Polled while no transfer runs (an answer would show that the controller left file mode; none goes
+    # out during a transfer: tests/device/test_emergency_stop_modes.py), and its silence is no fault.
+    assert traffic.count(b"\x05") > polls
+    assert window.mode_buttons.button(Mode.FILE).isChecked()
     assert window.status.state.text() == "Connected"
 
 
