@@ -85,6 +85,11 @@ class LiveCheck(QObject):
         return self._result is not None and self._result.edition == self._edition
 
     @property
+    def running(self) -> bool:
+        """A check runs on the worker."""
+        return self._call.busy
+
+    @property
     def pending(self) -> bool:
         """A check waits for the pause after typing, or runs."""
         return self._timer.isActive() or self._call.busy

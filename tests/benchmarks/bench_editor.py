@@ -1,0 +1,162 @@
+"""Benchmarks of the program editor: opening a 10,000-line program, and a keystroke to its repaint."""
+
+from __future__ import annotations
+
+import functools
+import statistics
+import sys
+import time
+
+from bench_program import taught_program
+from harness import benchmark
+from PySide6.QtCore import QEventLoop, Qt, QTimer
+from PySide6.QtGui import QTextCursor
+from PySide6.QtTest import QTest
+from PySide6.QtWidgets import QApplication
+
+from app.editor.live_check import DEBOUNCE_MS
+from app.editor.program_editor import ProgramEditor
+from app.robot.params.document import vendor_parameters
+
+LINES = 10_000
+OPENS = 5
+TYPED = "G00 J1=12.5 J2=-30\n"  # what a technician types, line end included
+BURSTS = 24
+BURST = 8  # keystrokes per burst
+KEY_GAP_MS = 40  # between keystrokes of a burst (a fast typist)
+# The pauses between bursts let the check start (DEBOUNCE_MS after the last key): after a short one the
+# next burst lands while it runs, after a long one just after it delivered its findings.
+PAUSES_MS = (DEBOUNCE_MS + 15, DEBOUNCE_MS + 400)
+
+
+def _application() -> QApplication:
+    app = QApplication.instance()
+    return app if isinstance(app, QApplication) else QApplication([])
+
+
+def _wait(predicate, timeout_s: float = 30.0) -> None:
+    deadline = time.monotonic() + timeout_s
+    while not predicate():
+        if time.monotonic() > deadline:
+            raise RuntimeError("timed out")
+        QTest.qWait(5)
+
+
+def _open(text: str) -> tuple[ProgramEditor, float]:
+    """A shown editor with `text`, and the milliseconds from the call to every line highlighted."""
+    t0 = time.perf_counter()
+    editor = ProgramEditor()
+    editor.resize(900, 700)
+    editor.set_text(text)
+    editor.show()
+    last = editor.view.document().lastBlock()
+    while not last.text().startswith("G"):  # the last line the highlighter colours (an instruction)
+        last = last.previous()
+    deadline = time.monotonic() + 30
+    # The highlighter's first pass over a new document runs from the event loop: wait for its end.
+    while not last.layout().formats():
+        if time.monotonic() > deadline:
+            raise RuntimeError("the last line was never highlighted")
+        QApplication.processEvents(QEventLoop.ProcessEventsFlag.AllEvents, 5)
+    elapsed = (time.perf_counter() - t0) * 1000
+    return editor, elapsed
+
+
+@benchmark("editor_open_10k_ms", "ms", "< 500")
+def editor_open_10k_ms() -> float:
+    """Median of opening a 10,000-line taught program in a new editor until every line is highlighted."""
+    _application()
+    text = taught_program(LINES)
+    samples = []
+    for _ in range(OPENS):
+        editor, elapsed = _open(text)
+        samples.append(elapsed)
+        editor.close()
+        editor.deleteLater()
+        QApplication.processEvents()
+    return statistics.median(samples)
+
+
+@functools.cache
+def _keystrokes() -> tuple[float, float]:
+    """Median and 99th percentile (ms) of a keystroke to the repaint of what it changed, on a 10,000-line
+    program with the live check on (the vendor's parameters: limit and reach checks too). Each key is
+    due at a set time; its latency runs from then, so a GUI thread held up (by the check's results, or
+    by the worker holding the interpreter) counts."""
+    _application()
+    editor, _ = _open(taught_program(LINES))
+    editor.set_parameters(vendor_parameters())
+    _wait(lambda: editor.live_check.current)
+    view = editor.view
+    view.go_to_line(LINES // 2)
+    view.moveCursor(QTextCursor.MoveOperation.EndOfLine)
+    view.activateWindow()
+    view.setFocus()
+    samples: list[float] = []
+    checks = 0  # results delivered while typing
+    met = 0  # keystrokes that landed while a check ran on the worker
+
+    def count(_result: object) -> None:
+        nonlocal checks
+        checks += 1
+
+    editor.live_check.checked.connect(count)
+    keys = [c for _ in range(BURSTS * BURST // len(TYPED) + 1) for c in TYPED][: BURSTS * BURST]
+    due = [0.0] * len(keys)
+    start = time.perf_counter() + 0.05
+    at = start
+    for i in range(len(keys)):
+        due[i] = at
+        burst = i // BURST
+        at += (PAUSES_MS[burst % 2] if (i + 1) % BURST == 0 else KEY_GAP_MS) / 1000
+    loop = QEventLoop()
+    state = {"next": 0}
+    timer = QTimer()
+    timer.setTimerType(Qt.TimerType.PreciseTimer)
+    timer.setSingleShot(True)
+
+    def press() -> None:
+        nonlocal met
+        i = state["next"]
+        met += editor.live_check.running
+        key = keys[i]
+        if key == "\n":
+            QTest.keyClick(view, Qt.Key.Key_Return)
+        else:
+            QTest.keyClick(view, key)
+        # Qt paints what the key changed (its dirty region) from the event loop; whatever else is due
+        # then (a check's findings arriving) holds the repaint up just as it would hold up the user.
+        QApplication.processEvents()
+        samples.append((time.perf_counter() - due[i]) * 1000)
+        state["next"] = i + 1
+        if i + 1 == len(keys):
+            loop.quit()
+            return
+        timer.start(max(0, round((due[i + 1] - time.perf_counter()) * 1000)))
+
+    timer.timeout.connect(press)
+    timer.start(max(0, round((due[0] - time.perf_counter()) * 1000)))
+    loop.exec()
+    _wait(lambda: editor.live_check.current)
+    if checks < BURSTS // 4 or met < BURSTS // 4:
+        raise RuntimeError(f"{checks} checks delivered, {met} keystrokes met a running check: too few")
+    print(
+        f"editor_keystroke: {len(samples)} keys, {met} during a check, {checks} results shown",
+        file=sys.stderr,
+    )
+    editor.close()
+    editor.deleteLater()
+    ordered = sorted(samples)
+    return statistics.median(ordered), ordered[min(len(ordered) - 1, round(0.99 * (len(ordered) - 1)))]
+
+
+@benchmark("editor_keystroke_ms", "ms", "< 16")
+def editor_keystroke_ms() -> float:
+    """Median of a keystroke to its repaint, 10,000 lines, live checking on."""
+    return _keystrokes()[0]
+
+
+@benchmark("editor_keystroke_p99_ms", "ms", "< 33")
+def editor_keystroke_p99_ms() -> float:
+    """99th percentile of a keystroke to its repaint, 10,000 lines, live checking on."""
+    return _keystrokes()[1]
