@@ -153,3 +153,20 @@ def test_a_result_overtaken_by_an_edit_is_dropped(qtbot) -> None:
     qtbot.waitUntil(lambda: live.current, timeout=5000)
     assert shown == [2]  # the findings of the first edit alone were never shown
     assert _rows(panel) == [("P006", 2), ("P006", 3)]
+
+
+def test_the_panel_follows_the_editor_it_is_given(qtbot) -> None:
+    first, panel = _editor(qtbot, "G08 AJMP A\n")
+    second = ProgramEditor(debounce_ms=FAST_MS)
+    qtbot.addWidget(second)
+    second.set_text("G00 J1=10\nG08 AJMP B\n")
+    qtbot.waitUntil(lambda: second.live_check.current)
+    panel.set_editor(second)
+    assert _rows(panel) == [("P006", 2)]
+    first.set_text("G08 AJMP A\nG08 AJMP C\n")  # the editor no longer shown changes nothing here
+    qtbot.waitUntil(lambda: first.live_check.current)
+    assert _rows(panel) == [("P006", 2)]
+    panel.set_editor(first)
+    assert _rows(panel) == [("P006", 1), ("P006", 2)]
+    panel.set_editor(None)
+    assert _rows(panel) == [] and not panel.fix_button.isEnabled()
