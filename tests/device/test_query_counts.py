@@ -41,9 +41,11 @@ def test_a_query_the_emergency_stop_dropped_is_not_waited_for(tmp_path) -> None:
     session, controller = bench.session, bench.controller
     try:
         assert session.set_mode(Mode.DEBUG).result(5) is Mode.DEBUG
-        with controller.lock:  # the writer is held up in the first line: what follows stays queued
+        written = len(bench.events.traffic_out())
+        with controller.lock:  # the writer is held up in its next write: what follows stays queued
             session.send_line("P VE=10000")
-            assert wait_until(lambda: b"P VE=10000" in bench.events.sent())
+            # that write is this line, or a poll queued just before it (both wait for the lock)
+            assert wait_until(lambda: len(bench.events.traffic_out()) > written)
             session.send_line("P=DE")
             assert session.log.unanswered(DE) == 1
             session.emergency_stop()  # drops the queued `P=DE`: it never reaches the controller
