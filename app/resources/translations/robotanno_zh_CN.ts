@@ -2,6 +2,37 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN" sourcelanguage="en">
 <context>
+    <name>CodeView</name>
+    <message>
+        <source>Toggle comment</source>
+        <translation>切换注释</translation>
+    </message>
+    <message>
+        <source>Go to line…</source>
+        <translation>转到行…</translation>
+    </message>
+    <message>
+        <source>Zoom in</source>
+        <translation>放大</translation>
+    </message>
+    <message>
+        <source>Zoom out</source>
+        <translation>缩小</translation>
+    </message>
+    <message>
+        <source>Reset zoom</source>
+        <translation>恢复缩放</translation>
+    </message>
+    <message>
+        <source>Go to line</source>
+        <translation>转到行</translation>
+    </message>
+    <message>
+        <source>Line (1–%1):</source>
+        <translation>行（1–%1）：</translation>
+    </message>
+</context>
+<context>
     <name>ConnectBar</name>
     <message>
         <source>Character encoding on the wire (GBK for Chinese comments)</source>
@@ -575,6 +606,41 @@
     </message>
 </context>
 <context>
+    <name>LayoutSwitcher</name>
+    <message>
+        <source>&amp;Jog and teach</source>
+        <translation>点动与示教(&amp;J)</translation>
+    </message>
+    <message>
+        <source>&amp;Program</source>
+        <translation>程序(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Monitor</source>
+        <translation>监视(&amp;M)</translation>
+    </message>
+    <message>
+        <source>Jog, the pose and teaching beside the program</source>
+        <translation>点动、位姿和示教放在程序旁边</translation>
+    </message>
+    <message>
+        <source>The program large, the device and the console beside it</source>
+        <translation>程序放大，设备和控制台在旁边</translation>
+    </message>
+    <message>
+        <source>The pose, the device and a tall console, to watch a run</source>
+        <translation>位姿、设备和加高的控制台，用于观察运行</translation>
+    </message>
+    <message>
+        <source>&amp;Reset layout</source>
+        <translation>恢复布局(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Put the panels of this layout back where they were at first</source>
+        <translation>将此布局的各面板放回最初的位置</translation>
+    </message>
+</context>
+<context>
     <name>LogFolderOpener</name>
     <message>
         <source>Open log folder</source>
@@ -621,6 +687,10 @@
     <message>
         <source>Program: taught points are inserted at the cursor</source>
         <translation>程序：示教点插入到光标处</translation>
+    </message>
+    <message>
+        <source>Program</source>
+        <translation>程序</translation>
     </message>
     <message>
         <source>Jog</source>
@@ -697,6 +767,10 @@
     <message>
         <source>Connection</source>
         <translation>连接</translation>
+    </message>
+    <message>
+        <source>Layouts</source>
+        <translation>布局</translation>
     </message>
     <message>
         <source>not known (not connected, or not answered)</source>
@@ -1004,6 +1078,44 @@ Controller firmware: {firmware}</source>
     <message>
         <source>Taught: {line}</source>
         <translation>已示教：{line}</translation>
+    </message>
+</context>
+<context>
+    <name>ProblemsModel</name>
+    <message>
+        <source>Code</source>
+        <translation>代码</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>说明</translation>
+    </message>
+    <message>
+        <source>Line</source>
+        <translation>行</translation>
+    </message>
+    <message>
+        <source>Error</source>
+        <translation>错误</translation>
+    </message>
+    <message>
+        <source>Warning</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <source>Quick fix: %1</source>
+        <translation>快速修复：%1</translation>
+    </message>
+</context>
+<context>
+    <name>ProblemsPanel</name>
+    <message>
+        <source>Apply fix</source>
+        <translation>应用修复</translation>
+    </message>
+    <message>
+        <source>Fix all like it in the file</source>
+        <translation>修复文件中所有同类问题</translation>
     </message>
 </context>
 <context>
