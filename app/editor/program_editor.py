@@ -16,6 +16,8 @@ from app.findings import Finding, Fix
 from app.program.fixes import apply_fixes
 from app.robot.params.model import RobotParameters
 
+PROGRESSIVE_FROM_LINES = 3000  # below, colouring the whole text at once takes a few hundred ms at most
+
 
 class ProgramEditor(QWidget):
     """A program's text, coloured and checked as it is typed; `findings_changed` after each check."""
@@ -39,6 +41,10 @@ class ProgramEditor(QWidget):
         return result.findings if result is not None else ()
 
     def set_text(self, text: str) -> None:
+        """A new text (undo history cleared). A long one is coloured first screen first, the rest
+        progressively: slower in all (each slice costs a turn of the event loop) but never a frozen window."""
+        if text.count("\n") >= PROGRESSIVE_FROM_LINES:
+            self.highlighter.highlight_progressively()
         self.view.setPlainText(text)
 
     def text(self) -> str:

@@ -42,39 +42,59 @@ def _wait(predicate, timeout_s: float = 30.0) -> None:
         QTest.qWait(5)
 
 
-def _open(text: str) -> tuple[ProgramEditor, float]:
-    """A shown editor with `text`, and the milliseconds from the call to every line highlighted."""
+def _open(text: str) -> tuple[ProgramEditor, float, float]:
+    """A shown editor with `text`; the milliseconds from the call to the first screen painted coloured, and
+    to every line coloured."""
     t0 = time.perf_counter()
     editor = ProgramEditor()
     editor.resize(900, 700)
     editor.set_text(text)
     editor.show()
-    last = editor.view.document().lastBlock()
+    document = editor.view.document()
+    first = document.firstBlock()
+    last = document.lastBlock()
     while not last.text().startswith("G"):  # the last line the highlighter colours (an instruction)
         last = last.previous()
     deadline = time.monotonic() + 30
-    # The highlighter's first pass over a new document runs from the event loop: wait for its end.
+    first_ms = None
+    # The highlighter colours the first screen at the first turn of the event loop, the rest in slices.
     while not last.layout().formats():
         if time.monotonic() > deadline:
             raise RuntimeError("the last line was never highlighted")
         QApplication.processEvents(QEventLoop.ProcessEventsFlag.AllEvents, 5)
-    elapsed = (time.perf_counter() - t0) * 1000
-    return editor, elapsed
+        if first_ms is None and first.layout().formats():
+            first_ms = (time.perf_counter() - t0) * 1000
+    total_ms = (time.perf_counter() - t0) * 1000
+    return editor, first_ms if first_ms is not None else total_ms, total_ms
+
+
+@functools.cache
+def _opens() -> tuple[float, float]:
+    """Medians (ms) of opening a 10,000-line taught program in a new editor: to the first screen coloured
+    and painted, and to every line coloured."""
+    _application()
+    text = taught_program(LINES)
+    firsts, totals = [], []
+    for _ in range(OPENS):
+        editor, first_ms, total_ms = _open(text)
+        firsts.append(first_ms)
+        totals.append(total_ms)
+        editor.close()
+        editor.deleteLater()
+        QApplication.processEvents()
+    return statistics.median(firsts), statistics.median(totals)
 
 
 @benchmark("editor_open_10k_ms", "ms", "< 500")
 def editor_open_10k_ms() -> float:
-    """Median of opening a 10,000-line taught program in a new editor until every line is highlighted."""
-    _application()
-    text = taught_program(LINES)
-    samples = []
-    for _ in range(OPENS):
-        editor, elapsed = _open(text)
-        samples.append(elapsed)
-        editor.close()
-        editor.deleteLater()
-        QApplication.processEvents()
-    return statistics.median(samples)
+    """Median of opening a 10,000-line program until every line is highlighted."""
+    return _opens()[1]
+
+
+@benchmark("editor_first_screen_ms", "ms", "< 100")
+def editor_first_screen_ms() -> float:
+    """Median of opening a 10,000-line program until its first screen is painted highlighted."""
+    return _opens()[0]
 
 
 @functools.cache
@@ -84,7 +104,7 @@ def _keystrokes() -> tuple[float, float]:
     due at a set time; its latency runs from then, so a GUI thread held up (by the check's results, or
     by the worker holding the interpreter) counts."""
     _application()
-    editor, _ = _open(taught_program(LINES))
+    editor, _, _ = _open(taught_program(LINES))
     editor.set_parameters(vendor_parameters())
     _wait(lambda: editor.live_check.current)
     view = editor.view

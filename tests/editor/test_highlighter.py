@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+from PySide6.QtCore import QCoreApplication
 from PySide6.QtGui import QTextCharFormat, QTextDocument
 
-from app.editor.highlighter import ProgramHighlighter
+from app.editor.highlighter import FIRST_SCREEN_LINES, ProgramHighlighter
+from app.editor.program_editor import ProgramEditor
 from app.program.tokens import TokenKind
 
 _kept: list[QTextDocument] = []  # the highlighter is the document's child: the document must outlive it
@@ -73,3 +75,17 @@ def test_text_after_a_character_beyond_the_bmp_is_placed_in_utf16_units(qapp) ->
     comment = highlighter.format_of(TokenKind.COMMENT)
     block = highlighter.document().firstBlock()
     assert [(r.start, r.length) for r in block.layout().formats() if r.format == comment] == [(12, 4)]
+
+
+def test_a_long_text_is_coloured_first_screen_first_then_progressively(qtbot) -> None:
+    editor = ProgramEditor()
+    qtbot.addWidget(editor)
+    lines = 5000
+    editor.set_text("\n".join(f"G00 J1={n}" for n in range(lines)))
+    document = editor.view.document()
+    assert editor.highlighter.in_progress
+    QCoreApplication.processEvents()  # one turn of the event loop: the first screen and one slice
+    assert document.findBlockByNumber(FIRST_SCREEN_LINES - 1).layout().formats() != []
+    assert document.findBlockByNumber(lines - 1).layout().formats() == []  # 5,000 lines take many slices
+    qtbot.waitUntil(lambda: not editor.highlighter.in_progress, timeout=20000)
+    assert all(document.findBlockByNumber(n).layout().formats() for n in (0, 2500, lines - 1))
