@@ -13,8 +13,9 @@ from round_trip import flushed, round_trip
 from session_harness import SimSession, connected_session, wait_until
 
 from app.device import mode_change, protocol
+from app.device.controller_parameters import read_firmware
 from app.device.events import JobFinished, JobKind, SessionState, StateChanged
-from app.device.file_transfer import upload
+from app.device.file_transfer import read_back, upload
 from app.device.jobs import JobCancelled, JobFailed
 from app.device.messages import Mode
 from app.device.protocol import Slot
@@ -253,7 +254,15 @@ def test_an_upload_that_reads_back_other_bytes_fails_verification(sim, monkeypat
     assert wait_until(lambda: sim.session.mode is Mode.IDLE)
 
 
-# --- queries, teach, connect ------------------------------------------------------------------------
+def test_a_read_back_whose_file_mode_fails_reads_nothing(sim, monkeypatch) -> None:
+    _line_changes(monkeypatch, sim, lambda data: data.replace(b"\x11", b""))
+    with pytest.raises(JobFailed, match="did not enter file mode"):
+        read_back(sim.session, SLOT, 100).result(10)
+    round_trip(sim.session)
+    assert b"WR=H_4" not in sim.events.sent()
+
+
+# --- queries, teach, firmware, connect --------------------------------------------------------------
 
 
 def test_a_query_unanswered_in_idle_mode_times_out_naming_it(sim) -> None:
@@ -266,6 +275,13 @@ def test_a_query_unanswered_in_idle_mode_times_out_naming_it(sim) -> None:
 def test_teaching_outside_debug_mode_times_out_asking_for_it(sim) -> None:
     with pytest.raises(JobFailed, match=r"no teach position within 0\.3 s: is the controller in debug mode"):
         sim.session.teach(timeout=0.3).result(5)
+
+
+def test_a_firmware_line_that_never_comes_is_not_known(sim) -> None:
+    assert sim.session.set_mode(Mode.DEBUG).result(5) is Mode.DEBUG
+    sim.controller.attach(None)  # the controller hears `G09 COPYRIGHT` but its answer is lost
+    assert read_firmware(sim.session).result(5) is None
+    assert b"G09 COPYRIGHT\r\n" in sim.events.sent()
 
 
 def test_connecting_to_a_port_that_cannot_open_says_why() -> None:
