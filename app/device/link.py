@@ -11,6 +11,7 @@ from __future__ import annotations
 import contextlib
 import itertools
 import logging
+import socket
 import threading
 import time
 from collections import deque
@@ -295,8 +296,7 @@ class Link:
         finally:
             if threading.current_thread() is not self._writer:
                 self._writer.join(1.0)  # let the last urgent bytes out before the port closes
-            with contextlib.suppress(serial.SerialException, OSError):
-                port.close()
+            close_port(port)
 
     def _report_lost(self, reason: str) -> None:
         with self._lock:
@@ -310,3 +310,14 @@ class Link:
             self._urgent.clear()
             self._lock.notify_all()
         self._call("link: on_lost", self._on_lost, reason)
+
+
+def close_port(port: serial.SerialBase) -> None:
+    """Close `port`, whatever state it is in. pyserial's `socket://` shuts its socket down before closing
+    it and skips the close where the shutdown raises (the peer is gone): that socket is closed here, or its
+    handle would leak with every lost TCP controller."""
+    sock = getattr(port, "_socket", None)
+    with contextlib.suppress(serial.SerialException, OSError):
+        port.close()
+    if isinstance(sock, socket.socket):
+        sock.close()
