@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
 from pathlib import Path
 
 from PySide6.QtCore import QCoreApplication, QSettings
@@ -9,6 +12,10 @@ from PySide6.QtCore import QCoreApplication, QSettings
 from app.device.events import JobKind
 from app.device.messages import Mode
 from app.device.ports import PortInfo
+from app.device.simulator.controller import SimulatedController
+from app.device.simulator.factory import make_controller
+from app.device.simulator.options import ClockKind, SimOptions
+from app.device.simulator.tcp_server import TcpServer
 from app.ui.application import build_context, build_window, create_application
 from app.ui.main_window import MainWindow
 from app.ui.settings import Settings
@@ -46,3 +53,24 @@ def connect_sim(qtbot, window: MainWindow, tmp_path: Path, options: str = "&cloc
     qtbot.waitUntil(
         lambda: buttons.button(Mode.IDLE).isChecked() and buttons.button(Mode.DEBUG).isEnabled(), timeout=5000
     )
+
+
+@dataclass
+class TcpSimulator:
+    """A simulated controller behind a TCP port (`socket://` in the app), set up before a window connects."""
+
+    controller: SimulatedController
+    server: TcpServer
+    url: str
+
+
+@contextmanager
+def tcp_simulator(state: Path) -> Iterator[TcpSimulator]:
+    controller = make_controller(SimOptions(state, ClockKind.WALL))
+    server = TcpServer(controller, "127.0.0.1", 0)
+    server.start()
+    host, port = server.address
+    try:
+        yield TcpSimulator(controller, server, f"socket://{host}:{port}")
+    finally:
+        server.stop()

@@ -10,14 +10,11 @@ from PySide6.QtCore import Qt
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication
 from sim_state import parameter_file, sim_state, sim_url
-from studio_fixtures import close_window, open_window
+from studio_fixtures import close_window, open_window, tcp_simulator
 
 from app.device.messages import Mode, TeachForm, TeachPosition
 from app.device.ports import PortInfo
 from app.device.simulator.controller import SimulatedController
-from app.device.simulator.factory import make_controller
-from app.device.simulator.options import ClockKind, SimOptions
-from app.device.simulator.tcp_server import TcpServer
 from app.ui.controller_parameters import ParameterChoice
 from app.ui.main_window import MainWindow
 from app.ui.robot_model import ParameterOrigin
@@ -128,12 +125,8 @@ def test_a_bad_file_from_disk_is_refused_and_the_choice_offered_again(qtbot, win
 @pytest.fixture
 def tcp_controller(tmp_path) -> Iterator[tuple[SimulatedController, str]]:
     """A simulated controller behind a TCP port, set up by the test before the window connects."""
-    controller = make_controller(SimOptions(tmp_path / "sim", ClockKind.WALL))
-    server = TcpServer(controller, "127.0.0.1", 0)
-    server.start()
-    host, port = server.address
-    yield controller, f"socket://{host}:{port}"
-    server.stop()
+    with tcp_simulator(tmp_path / "sim") as sim:
+        yield sim.controller, sim.url
 
 
 def test_a_controller_that_does_not_answer_ends_in_the_choice_and_retry_reads_again(

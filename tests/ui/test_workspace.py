@@ -8,11 +8,9 @@ from collections.abc import Iterator
 import pytest
 from PySide6.QtCore import QCoreApplication, QRect, Qt
 from PySide6.QtWidgets import QDockWidget, QScrollArea, QWidget
-from studio_fixtures import close_window, open_window
+from studio_fixtures import close_window, open_window, tcp_simulator
 
 from app.device.events import SessionState
-from app.device.simulator.factory import make_controller
-from app.device.simulator.options import ClockKind, SimOptions
 from app.device.simulator.tcp_server import TcpServer
 from app.ui import settings as keys
 from app.ui.layouts import Layout
@@ -155,12 +153,8 @@ def test_a_long_reason_leaves_the_window_width_unchanged(qtbot, window: MainWind
 
 @pytest.fixture
 def tcp_url(tmp_path) -> Iterator[tuple[TcpServer, str]]:
-    controller = make_controller(SimOptions(tmp_path / "sim", ClockKind.WALL))
-    server = TcpServer(controller, "127.0.0.1", 0)
-    server.start()
-    host, port = server.address
-    yield server, f"socket://{host}:{port}"
-    server.stop()
+    with tcp_simulator(tmp_path / "sim") as sim:
+        yield sim.server, sim.url
 
 
 def test_the_connect_bar_shows_the_socket_in_use_and_its_loss_fits(
