@@ -12,7 +12,7 @@ from __future__ import annotations
 import logging
 import threading
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TypeVar
 
@@ -39,11 +39,11 @@ from app.device.faults import Fault, FaultWatch
 from app.device.jobs import Job, JobFailed, JobRunner
 from app.device.link import Direction, Link, LinkError, Origin, Traffic, open_serial
 from app.device.messages import ControlByte, Message, Mode, ModeReport, TeachPosition, ValueReply
+from app.device.motion_commands import MotionCommands
 from app.device.position_trust import PositionTrust, TrustWatch
 from app.device.positions import POSITION_QUERY_NAMES, JointPositions, PositionTracker
 from app.device.replies import MODE_QUERY, MessageLog, answered_kind
 from app.findings import Text
-from app.robot.kinematics.base import CartesianAxis, Pose
 from app.robot.params.model import RobotParameters
 
 M = TypeVar("M", bound=Message)  # the kind of reply a job waits for
@@ -63,7 +63,7 @@ class SessionOptions:
     encoding: str = conventions.WIRE_ENCODING_DEFAULT
 
 
-class Session:
+class Session(MotionCommands):
     """One controller connection at a time. Construct, `connect(url)`, use, `close()`."""
 
     def __init__(
@@ -423,53 +423,6 @@ class Session:
     def send_line(self, text: str, origin: Origin = Origin.USER) -> int | None:
         return self.send(protocol.line(text, self._encoding), origin)
 
-    def send_control(self, byte: ControlByte, origin: Origin = Origin.USER) -> int | None:
-        return self.send(protocol.control(byte), origin)
-
-    # --- debug-mode commands (no reply expected) ------------------------------------------------
-    def jog(self, joint: int, direction: protocol.JogDirection) -> None:
-        self.send(protocol.jog(joint, direction), Origin.JOG)
-
-    def jog_stop(self, joint: int) -> None:
-        """`J#0` ahead of anything queued: a stop never waits behind other lines."""
-        link = self._link
-        if link is not None:
-            link.send_urgent(protocol.jog(joint, protocol.JogDirection.STOP), Origin.JOG)
-
-    def stop_motion(self) -> None:
-        """`0`: stop all motion (debug mode: the controller then reports the position)."""
-        link = self._link
-        if link is not None:
-            link.send_urgent(protocol.stop_line(), Origin.JOG)
-
-    def cartesian_jog(self, axis: CartesianAxis, direction: protocol.JogDirection) -> None:
-        self.send(protocol.cartesian_jog(axis, direction), Origin.JOG)
-
-    def swing(self, joint: int, positive: bool) -> None:
-        self.send(protocol.swing(joint, positive), Origin.JOG)
-
-    def move_joints(self, angles: Mapping[int, float], relative: bool = False) -> None:
-        self.send(protocol.move_joints(angles, relative=relative), Origin.JOG)
-
-    def move_linear(self, pose: Pose) -> None:
-        """`G21`: the TCP on a straight line from where the arm stands (or will, after the moves queued)."""
-        self.send(protocol.move_linear(pose), Origin.JOG)
-
-    def set_value(self, name: str, value: int) -> None:
-        self.send(protocol.set_value(name, value), Origin.USER)
-
-    def servo(self, on: bool) -> None:
-        self.send(protocol.servo(on))
-
-    def brake_released(self, released: bool) -> None:
-        self.send(protocol.brake_released(released))
-
-    def clear_alarm(self) -> None:
-        self.send(protocol.clear_alarm())
-
-    def clear_position(self) -> None:
-        self.send(protocol.clear_position())
-
     # --- emergency stop -------------------------------------------------------------------------
     def emergency_stop(self) -> tuple[EStopPart, ...]:
         """Ahead of everything queued (which is dropped; running jobs are cancelled): the stop of the current
@@ -577,16 +530,6 @@ class Session:
         from app.device.mode_change import change_mode
 
         return self.submit(JobKind.MODE_CHANGE, lambda job: change_mode(self, job, target))
-
-    def pause(self) -> None:
-        """Pause run or homing mode (0x30); `resume` continues."""
-        link = self._link
-        if link is not None:
-            link.send_urgent(protocol.control(ControlByte.STOP), Origin.USER)
-
-    def resume(self) -> None:
-        if self._mode in (Mode.RUN, Mode.HOMING):
-            self.send_control(ControlByte(self._mode.value))
 
     # --- decoder access for file transfers ------------------------------------------------------
     def expect_raw(self, n: int) -> None:
