@@ -60,7 +60,9 @@ def test_dragging_sends_at_most_ten_lines_a_second_then_the_final_value_and_a_qu
     assert final.data == b"P VE=24900\r\n"
     assert 1 <= len(during) <= dragged / SEND_INTERVAL_S + 2
     gaps = [b.time - a.time for a, b in itertools.pairwise(during)]
-    assert all(gap >= SEND_INTERVAL_S * 0.9 for gap in gaps), gaps
+    # Times are the link writer's, which a loaded machine may hold up for one line and not the next:
+    # a gap can be short by that delay (89 ms seen in CI), never by a whole interval as without the limit.
+    assert all(gap >= SEND_INTERVAL_S * 0.7 for gap in gaps), gaps
     last_set = studio.traffic.lines().index("P VE=24900")
     assert "P=VE" in studio.traffic.lines()[last_set:]
     assert studio.controller.machine.settings.ve == 24_900
