@@ -10,7 +10,7 @@ from PySide6.QtCore import Qt
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication
 from sim_state import parameter_file, sim_state, sim_url
-from studio_fixtures import close_window, open_window, tcp_simulator
+from studio_fixtures import tcp_simulator
 
 from app.device.messages import Mode, TeachForm, TeachPosition
 from app.device.ports import PortInfo
@@ -20,13 +20,6 @@ from app.ui.main_window import MainWindow
 from app.ui.robot_model import ParameterOrigin
 
 OWN = {"_j2pul": 288000, "_sLp0": 45, "_sLn0": -45, "_rePosJ2": 10}
-
-
-@pytest.fixture
-def window(qtbot, tmp_path) -> Iterator[MainWindow]:
-    win = open_window(qtbot, tmp_path)
-    yield win
-    close_window(win)
 
 
 def _connect(qtbot, window: MainWindow, url: str) -> None:

@@ -2,11 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
 from PySide6.QtCore import QCoreApplication
-from studio_fixtures import close_window, open_window
 
 from app.device.events import JobKind
 from app.device.link import Direction, Origin
@@ -14,13 +11,6 @@ from app.device.messages import Mode
 from app.device.ports import PortInfo
 from app.robot.params.model import RobotParameters
 from app.ui.main_window import MainWindow
-
-
-@pytest.fixture
-def window(qtbot, tmp_path) -> Iterator[MainWindow]:
-    win = open_window(qtbot, tmp_path)
-    yield win
-    close_window(win)
 
 
 @pytest.fixture

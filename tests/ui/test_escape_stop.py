@@ -2,24 +2,14 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
-import pytest
 from PySide6.QtCore import Qt, QTimer
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication, QMessageBox
-from studio_fixtures import close_window, connect_sim, open_window
+from studio_fixtures import connect_sim
 
 from app.device.link import Direction
 from app.device.messages import Mode
 from app.ui.main_window import MainWindow
-
-
-@pytest.fixture
-def window(qtbot, tmp_path) -> Iterator[MainWindow]:
-    win = open_window(qtbot, tmp_path)
-    yield win
-    close_window(win)
 
 
 def _press_escape_in_the_dialog_then_cancel(window: MainWindow, seen: dict[str, object]) -> QTimer:

@@ -3,8 +3,6 @@ port and its reconnection, the port remembered, the layout kept."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
 from PySide6.QtCore import Qt
 from PySide6.QtTest import QTest
@@ -19,13 +17,6 @@ from app.device.ports import PortInfo
 from app.ui import settings as keys
 from app.ui.main_window import MainWindow
 from app.ui.motion_confirmation import Answer
-
-
-@pytest.fixture
-def window(qtbot, tmp_path) -> Iterator[MainWindow]:
-    win = open_window(qtbot, tmp_path)
-    yield win
-    close_window(win)
 
 
 def _connect_sim(qtbot, win: MainWindow, tmp_path, options: str = "&clock=manual") -> None:

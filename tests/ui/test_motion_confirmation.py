@@ -3,13 +3,11 @@ ask again" lasts until the link closes. Against the simulated controller."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import pytest
 from PySide6.QtCore import Qt, QTimer
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication, QMessageBox
-from studio_fixtures import close_window, connect_sim, open_window
+from studio_fixtures import connect_sim
 
 from app.device.events import SessionState
 from app.device.link import Direction
@@ -32,13 +30,6 @@ class Answers:
     def __call__(self, mode: Mode) -> Answer:
         self.asked.append(mode)
         return self.answer
-
-
-@pytest.fixture
-def window(qtbot, tmp_path) -> Iterator[MainWindow]:
-    win = open_window(qtbot, tmp_path)
-    yield win
-    close_window(win)
 
 
 @pytest.fixture

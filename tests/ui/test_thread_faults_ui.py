@@ -8,14 +8,13 @@ from collections.abc import Iterator
 
 import pytest
 import serial
-from studio_fixtures import close_window, connect_sim, open_window
+from studio_fixtures import connect_sim
 
 from app.device.events import SessionState
 from app.device.ports import PortIdentity, PortInfo
 from app.device.session import Session, SessionOptions
 from app.robot.params.document import vendor_parameters
 from app.ui import port_scanner
-from app.ui.main_window import MainWindow
 from app.ui.port_scanner import PortScanner
 from app.ui.reconnect import Reconnector
 from app.ui.session_bridge import SessionBridge
@@ -104,13 +103,6 @@ def test_the_reconnector_keeps_looking_after_a_scan_raised(qtbot, monkeypatch, l
     assert lister.calls == 2
     reconnector.cancel()
     reconnector.deleteLater()
-
-
-@pytest.fixture
-def window(qtbot, tmp_path) -> Iterator[MainWindow]:
-    win = open_window(qtbot, tmp_path)
-    yield win
-    close_window(win)
 
 
 def test_a_bug_in_a_session_thread_is_named_once_in_the_status_bar(

@@ -22,13 +22,6 @@ LAPTOP = (1366, 697)  # the client area of a 1366x768 screen at 100 % with Windo
 FULL_HD_150 = (1280, 649)  # 1920x1080 at 150 %: logical 1280x720, less the title bar and the taskbar
 
 
-@pytest.fixture
-def window(qtbot, tmp_path) -> Iterator[MainWindow]:
-    win = open_window(qtbot, tmp_path)
-    yield win
-    close_window(win)
-
-
 def _settle() -> None:
     for _ in range(3):  # a dock move posts its relayout
         QCoreApplication.processEvents()
