@@ -73,7 +73,8 @@ def test_cartesian_jogs_and_teaching_are_refused_until_the_power_on_pose_is_conf
     jog, position = _panels(qtbot, studio)
     _debug(qtbot, studio, jog)
     _soft_reset(qtbot, studio, position)
-    assert not position.power_on_pose.isEnabled()  # `P J#=` needs debug mode
+    # `P J#=` needs debug mode; the panel hears of idle through the GUI thread's event queue, a moment later.
+    qtbot.waitUntil(lambda: not position.power_on_pose.isEnabled(), timeout=5000)
     _debug(qtbot, studio, jog)
     qtbot.waitUntil(position.power_on_pose.isEnabled, timeout=5000)
 
