@@ -26,6 +26,15 @@ _READ_QUIET_S = 0.5  # a read-back has ended when nothing more arrives for this 
 _PROGRESS_EVERY_S = 0.05
 
 
+class VerificationFailed(JobFailed):
+    """The read-back differs from what was sent; both are kept, for a diff."""
+
+    def __init__(self, message: Text, sent: bytes, received: bytes) -> None:
+        super().__init__(message)
+        self.sent = sent
+        self.received = received
+
+
 @dataclass(frozen=True, slots=True)
 class UploadResult:
     slot: Slot
@@ -88,12 +97,14 @@ def upload(
             if verify:
                 back = _read(session, job, slot, len(body_bytes))
                 if back != body_bytes:
-                    raise JobFailed(
+                    raise VerificationFailed(
                         Text(
                             f"verification failed: {slot} holds {len(back)} bytes that differ from the "
                             f"{len(body_bytes)} sent",
                             f"校验失败：{slot} 中的 {len(back)} 字节与发送的 {len(body_bytes)} 字节不一致",
-                        )
+                        ),
+                        body_bytes,
+                        back,
                     )
                 verified = True
             return UploadResult(slot, len(data), verified)
