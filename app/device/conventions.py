@@ -55,6 +55,13 @@ CARTESIAN_JOG_DEG_S = 45.0  # at VP 100 %
 FILE_TIMEOUT_S = 2.0  # a header or body that stops arriving this long is dropped with ERR timeout
 RUN_SLOTS = range(0, 121)  # T_0 … T_120
 PARAMETER_READ_MAX_BYTES = 16_384  # asked of `WR=P,n`: the controller sends min(n, stored length)
+SLOT_READ_MAX_BYTES = 65_536  # asked of a run or homing slot by a backup: more than a program holds
+# Reading many slots in a row (backup, read all): an empty slot sends nothing at all, so it is taken as
+# empty where no byte has come this long after the request has left the port, and a body as complete
+# where no further byte has come this long. Check on hardware how soon a controller starts to answer
+# (the vendor says nothing): USB adapters deliver in 16 ms slices, a flash read may add some.
+READ_EMPTY_QUIET_S = 0.25
+READ_END_QUIET_S = 0.25
 FIRMWARE_TIMEOUT_S = 1.0  # `G09 COPYRIGHT` is answered by one text line, or the firmware is unknown
 
 

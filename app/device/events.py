@@ -53,6 +53,8 @@ class JobKind(Enum):
     TEACH = "teach"
     READ_PARAMETERS = "read parameters"
     FIRMWARE = "firmware"
+    BACKUP = "backup"
+    RESTORE = "restore"
 
 
 @dataclass(frozen=True, slots=True)
@@ -100,6 +102,7 @@ class JobProgress:
     kind: JobKind
     done: int
     total: int
+    detail: str = ""  # what is being done now, where a job says (the slot a backup reads: "T_5")
 
 
 @dataclass(frozen=True, slots=True)

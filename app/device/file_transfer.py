@@ -1,12 +1,15 @@
 """Uploads to a controller slot and read-backs, as jobs: progress, cancel, and verification by read-back.
 
 A slot is never left half-written by us: a cancelled upload stops sending, and the controller drops the
-incomplete body after its timeout with `ERR timeout`, keeping what the slot held before.
+incomplete body after its timeout with `ERR timeout`, keeping what the slot held before. Every transfer
+enters file mode for the technician and afterwards returns to the mode it found (idle or debug); it is
+refused at once while a program runs or homes, since entering file mode would stop it.
 """
 
 from __future__ import annotations
 
-import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -24,6 +27,22 @@ if TYPE_CHECKING:
 
 _READ_QUIET_S = 0.5  # a read-back has ended when nothing more arrives for this long
 _PROGRESS_EVERY_S = 0.05
+_SEND_TIMEOUT_S = 5.0  # a request of a few bytes that has not left the link by then: the port is stuck
+
+
+@dataclass(frozen=True, slots=True)
+class ReadTimings:
+    """When a read-back is taken as over: `empty_s` with no byte at all after the request has gone out
+    (an empty slot sends nothing), `end_s` with no further byte after the last one."""
+
+    empty_s: float
+    end_s: float
+
+
+# One slot read on its own: patient (a slow controller costs nothing but time).
+SINGLE_READ = ReadTimings(conventions.FILE_TIMEOUT_S, _READ_QUIET_S)
+# Many slots in a row (backup, read all): 121 slots at 2 s each would take four minutes.
+BATCH_READ = ReadTimings(conventions.READ_EMPTY_QUIET_S, conventions.READ_END_QUIET_S)
 
 
 class VerificationFailed(JobFailed):
@@ -50,111 +69,218 @@ def upload(
     *,
     verify: bool = True,
     leave_file_mode: bool = True,
+    restore_mode: bool = True,
 ) -> Job:
-    """Upload `body` to `slot`. The job's result is an UploadResult; progress counts bytes of the message."""
+    """Upload `body` to `slot`. The job's result is an UploadResult; progress counts bytes of the message.
+    Afterwards the controller is brought back to the mode it was in (idle or debug) where `restore_mode`,
+    else left in idle; `leave_file_mode=False` keeps it in file mode."""
     encoding = session.encoding
     # Raises ValueError at once, on the caller's thread, for a body that must not be sent.
-    data = protocol.upload(slot, name, body, encoding)
-    body_bytes = protocol.upload_body(body, encoding)
+    protocol.upload(slot, name, body, encoding)
 
     def work(job: Job) -> UploadResult:
-        try:
-            return send(job)
-        except JobCancelled:
-            if session.state is not SessionState.LOST:
-                raise
-            # The loss cancelled the job: say what happened, not that someone cancelled it.
-            raise JobFailed(
-                Text(
-                    f"the connection was lost during the upload to {slot}: upload again once it is back",
-                    f"上传到 {slot} 时连接中断：连接恢复后请重新上传",
-                )
-            ) from None
-
-    def send(job: Job) -> UploadResult:
-        change_mode(session, job, Mode.FILE)
-        try:
-            link = session.require_link()
-            mark = session.log.mark()
-            ticket = link.send(data, Origin.UPLOAD)
-            _follow(session, job, ticket, len(data), mark)
-            reply = session.wait_for(job, _is_file_reply, mark, conventions.FILE_TIMEOUT_S + 1.0)
-            if reply is None:
-                raise JobFailed(
-                    Text(
-                        f"no answer after uploading {slot}: the controller did not say OK",
-                        f"上传 {slot} 后没有应答：控制器没有回复 OK",
-                    )
-                )
-            if isinstance(reply, ErrorReply):
-                raise JobFailed(
-                    Text(
-                        f"the controller refused the upload to {slot}: ERR {reply.detail}",
-                        f"控制器拒绝了上传到 {slot}：ERR {reply.detail}",
-                    )
-                )
-            verified = False
-            if verify:
-                back = _read(session, job, slot, len(body_bytes))
-                if back != body_bytes:
-                    raise VerificationFailed(
-                        Text(
-                            f"verification failed: {slot} holds {len(back)} bytes that differ from the "
-                            f"{len(body_bytes)} sent",
-                            f"校验失败：{slot} 中的 {len(back)} 字节与发送的 {len(body_bytes)} 字节不一致",
-                        ),
-                        body_bytes,
-                        back,
-                    )
-                verified = True
-            return UploadResult(slot, len(data), verified)
-        finally:
-            if leave_file_mode:
-                _leave_file_mode(session)
+        with file_mode(session, job, restore_mode=restore_mode, leave=leave_file_mode):
+            return write_slot(session, job, slot, name, body, verify=verify)
 
     return session.submit(JobKind.UPLOAD, work)
 
 
-def read_back(session: Session, slot: Slot, n: int, *, leave_file_mode: bool = True) -> Job:
-    """Read up to `n` bytes of a slot's stored body; the job's result is the bytes."""
+def write_slot(
+    session: Session,
+    job: Job,
+    slot: Slot,
+    name: str,
+    body: str | bytes,
+    *,
+    verify: bool = True,
+    progress: Callable[[int, int], None] | None = None,
+) -> UploadResult:
+    """Inside a job, in file mode (`file_mode`): send `body` to `slot`, wait for its OK and, with `verify`,
+    read it back and compare byte for byte. `progress(done, total)` counts bytes of the message (default:
+    the job's progress)."""
+    data = protocol.upload(slot, name, body, session.encoding)
+    body_bytes = protocol.upload_body(body, session.encoding)
+    try:
+        return _send(session, job, slot, data, body_bytes, verify, progress)
+    except JobCancelled:
+        if session.state is not SessionState.LOST:
+            raise
+        # The loss cancelled the job: say what happened, not that someone cancelled it.
+        raise JobFailed(
+            Text(
+                f"the connection was lost during the upload to {slot}: upload again once it is back",
+                f"上传到 {slot} 时连接中断：连接恢复后请重新上传",
+            )
+        ) from None
 
-    return session.submit(JobKind.READ_BACK, lambda job: read_slot(session, job, slot, n, leave_file_mode))
+
+def _send(
+    session: Session,
+    job: Job,
+    slot: Slot,
+    data: bytes,
+    body_bytes: bytes,
+    verify: bool,
+    progress: Callable[[int, int], None] | None,
+) -> UploadResult:
+    report = progress if progress is not None else lambda done, total: session.progress(job, done, total)
+    link = session.require_link()
+    mark = session.log.mark()
+    ticket = link.send(data, Origin.UPLOAD)
+    _follow(session, job, ticket, len(data), mark, report)
+    reply = session.wait_for(job, _is_file_reply, mark, conventions.FILE_TIMEOUT_S + 1.0)
+    if reply is None:
+        raise JobFailed(
+            Text(
+                f"no answer after uploading {slot}: the controller did not say OK",
+                f"上传 {slot} 后没有应答：控制器没有回复 OK",
+            )
+        )
+    if isinstance(reply, ErrorReply):
+        raise JobFailed(
+            Text(
+                f"the controller refused the upload to {slot}: ERR {reply.detail}",
+                f"控制器拒绝了上传到 {slot}：ERR {reply.detail}",
+            )
+        )
+    verified = False
+    if verify:
+        back = _read(session, job, slot, len(body_bytes), SINGLE_READ, lambda done, total: None)
+        if back != body_bytes:
+            raise VerifyFailed(slot, body_bytes, back)
+        verified = True
+    return UploadResult(slot, len(data), verified)
+
+
+class VerifyFailed(JobFailed):
+    """The read-back differs from what was sent: both are kept, for a diff."""
+
+    def __init__(self, slot: Slot, sent: bytes, back: bytes) -> None:
+        super().__init__(
+            Text(
+                f"verification failed: {slot} holds {len(back)} bytes that differ from the {len(sent)} sent",
+                f"校验失败：{slot} 中的 {len(back)} 字节与发送的 {len(sent)} 字节不一致",
+            )
+        )
+        self.slot = slot
+        self.sent = sent
+        self.back = back
+
+
+def read_back(
+    session: Session, slot: Slot, n: int, *, leave_file_mode: bool = True, restore_mode: bool = True
+) -> Job:
+    """Read up to `n` bytes of a slot's stored body; the job's result is the bytes. The mode is restored
+    afterwards as by `upload`."""
+
+    return session.submit(
+        JobKind.READ_BACK,
+        lambda job: read_slot(session, job, slot, n, leave_file_mode, restore_mode=restore_mode),
+    )
+
+
+def read_slots(session: Session, slots: list[Slot], n: int, *, restore_mode: bool = True) -> Job:
+    """Read every slot of `slots` (up to `n` bytes each) in one visit to file mode, with batch timings
+    (an empty slot costs `conventions.READ_EMPTY_QUIET_S`); the job's result is a dict slot -> bytes (b""
+    for an empty slot). Progress counts slots, each report naming the slot being read."""
+
+    def work(job: Job) -> dict[Slot, bytes]:
+        out: dict[Slot, bytes] = {}
+        with file_mode(session, job, restore_mode=restore_mode):
+            for i, slot in enumerate(slots):
+                session.progress(job, i, len(slots), slot.wire_name)
+                out[slot] = read_in_file_mode(session, job, slot, n, BATCH_READ)
+            session.progress(job, len(slots), len(slots))
+        return out
+
+    return session.submit(JobKind.READ_BACK, work)
 
 
 def read_slot(
-    session: Session, job: Job, slot: Slot, n: int, leave_file_mode: bool = True, *, twice: bool = False
+    session: Session,
+    job: Job,
+    slot: Slot,
+    n: int,
+    leave_file_mode: bool = True,
+    *,
+    twice: bool = False,
+    restore_mode: bool = True,
 ) -> bytes:
-    """Inside a job: file mode, up to `n` bytes of `slot`, then idle again (unless told otherwise). `twice`:
-    read it a second time and fail where the two differ (a byte lost or changed on the line)."""
+    """Inside a job: file mode, up to `n` bytes of `slot`, then the mode before again (unless told
+    otherwise). `twice`: read it a second time and fail where the two differ (a byte lost or changed on
+    the line)."""
+    with file_mode(session, job, restore_mode=restore_mode, leave=leave_file_mode):
+        return read_in_file_mode(session, job, slot, n, SINGLE_READ, twice=twice)
+
+
+def read_in_file_mode(
+    session: Session, job: Job, slot: Slot, n: int, timings: ReadTimings = SINGLE_READ, *, twice: bool = False
+) -> bytes:
+    """Inside a job, in file mode: up to `n` bytes of `slot` (see `read_slot`)."""
+    body = _read(session, job, slot, n, timings)
+    if twice:
+        again = _read(session, job, slot, n, timings)
+        if again != body:
+            raise JobFailed(
+                Text(
+                    f"two reads of {slot} differ ({len(body)} and {len(again)} bytes): the line is "
+                    "disturbed (cable, shield, baud rate); retry",
+                    f"两次读取 {slot} 的结果不同（{len(body)} 与 {len(again)} 字节）：通信线路受到干扰"
+                    "（串口线、屏蔽、波特率）；请重试",
+                )
+            )
+    return body
+
+
+@contextmanager
+def file_mode(session: Session, job: Job, *, restore_mode: bool = True, leave: bool = True) -> Iterator[Mode]:
+    """Inside a job: file mode for the block, then back to the mode found before it (idle or debug) where
+    `restore_mode`, else idle; `leave=False` stays in file mode. Yields the mode found. Refused at once
+    (JobFailed) in run or homing mode: entering file mode would stop the program."""
+    before = _mode_before(session, job)
     change_mode(session, job, Mode.FILE)
     try:
-        body = _read(session, job, slot, n)
-        if twice:
-            again = _read(session, job, slot, n)
-            if again != body:
-                raise JobFailed(
-                    Text(
-                        f"two reads of {slot} differ ({len(body)} and {len(again)} bytes): the line is "
-                        "disturbed (cable, shield, baud rate); retry",
-                        f"两次读取 {slot} 的结果不同（{len(body)} 与 {len(again)} 字节）：通信线路受到干扰"
-                        "（串口线、屏蔽、波特率）；请重试",
-                    )
-                )
-        return body
+        yield before
     finally:
-        if leave_file_mode:
-            _leave_file_mode(session)
+        if leave:
+            _leave_file_mode(session, job, before if restore_mode else Mode.IDLE)
+
+
+def _mode_before(session: Session, job: Job) -> Mode:
+    mode = session.mode if session.mode is Mode.FILE else session.ask_mode(job)
+    if mode is None:
+        raise JobFailed(
+            Text(
+                "the controller does not answer 0x05: check the cable and that it is powered",
+                "控制器不应答 0x05：请检查串口线和电源",
+            )
+        )
+    if mode in (Mode.RUN, Mode.HOMING):
+        what = "running a program" if mode is Mode.RUN else "homing"
+        zh = "正在运行程序" if mode is Mode.RUN else "正在回零"
+        raise JobFailed(
+            Text(
+                f"the controller is {what} ({mode.name.lower()} mode): a file transfer needs file mode, and "
+                "entering it would stop the program. Stop it first (or wait for the end), then retry",
+                f"控制器{zh}（{mode.name} 模式）：文件传输需要文件模式，进入文件模式会停止程序。"
+                "请先停止（或等待结束）后重试",
+            )
+        )
+    # Reset drives home and ends in idle by itself (change_mode waits for it): idle is what to go back to.
+    return Mode.IDLE if mode is Mode.RESET else mode
 
 
 def _is_file_reply(message: Message) -> bool:
     return isinstance(message, Ok | ErrorReply)
 
 
-def _follow(session: Session, job: Job, ticket: int, total: int, mark: int) -> None:
+def _follow(
+    session: Session, job: Job, ticket: int, total: int, mark: int, report: Callable[[int, int], None]
+) -> None:
     """Report progress while the link writes the message; cancel stops the rest of it."""
     link = session.require_link()
     while not link.wait_sent(ticket, _PROGRESS_EVERY_S):
-        session.progress(job, link.sent_bytes(ticket), total)
+        report(link.sent_bytes(ticket), total)
         if job.cancelled:
             link.cancel(ticket)
             # The controller drops the incomplete body after its timeout and keeps the old slot. Until
@@ -166,36 +292,58 @@ def _follow(session: Session, job: Job, ticket: int, total: int, mark: int) -> N
             raise JobCancelled(
                 Text("upload cancelled: the slot keeps what it held before", "上传已取消：文件槽保持原有内容")
             )
-    session.progress(job, total, total)
+    report(total, total)
 
 
-def _read(session: Session, job: Job, slot: Slot, n: int) -> bytes:
+def _read(
+    session: Session,
+    job: Job,
+    slot: Slot,
+    n: int,
+    timings: ReadTimings,
+    report: Callable[[int, int], None] | None = None,
+) -> bytes:
+    """`WR=…,n` and the bytes that answer it: over `timings.empty_s` after the request has gone out with
+    none come (an empty slot), or `timings.end_s` after the last one (min(n, stored length) bytes)."""
+    if report is None:
+        report = lambda done, total: session.progress(job, done, total)  # noqa: E731
     link = session.require_link()
     chunks: list[bytes] = []
     got = 0
     session.expect_raw(n)
     try:
         mark = session.log.mark()
-        link.send(protocol.read_back(slot, n), Origin.UPLOAD)
-        deadline = time.monotonic() + conventions.FILE_TIMEOUT_S
+        ticket = link.send(protocol.read_back(slot, n), Origin.UPLOAD)
+        # The quiet time counts from when the request has left: a queue ahead of it is not the slot's.
+        if not link.wait_sent(ticket, _SEND_TIMEOUT_S):
+            raise JobFailed(
+                Text(f"the request to read {slot} could not be sent", f"无法发送读取 {slot} 的请求")
+            )
+        job.check_cancelled()
         while got < n:
-            if session.wait_for(job, lambda m: isinstance(m, RawData), mark, _READ_QUIET_S) is None:
-                if got or time.monotonic() > deadline:
-                    break  # min(n, stored length) bytes: a shorter file has simply ended
-                continue
+            quiet = timings.end_s if got else timings.empty_s
+            if session.wait_for(job, lambda m: isinstance(m, RawData), mark, quiet) is None:
+                break  # nothing (an empty slot) or no more: a shorter file has simply ended
             for seq, message in session.log.since(mark):
                 mark = seq
                 if isinstance(message, RawData):
                     chunks.append(message.data)
                     got += len(message.data)
-            session.progress(job, got, n)
+            report(got, n)
         return b"".join(chunks)
     finally:
         session.end_raw()
 
 
-def _leave_file_mode(session: Session) -> None:
+def _leave_file_mode(session: Session, job: Job, back_to: Mode) -> None:
+    """0x10, and 0x14 after it where debug mode is to be restored. Not after a cancel: an emergency stop
+    cancels the job, and a mode byte sent after its 0x10 would undo it (idle is then where it stays)."""
     link = session.link
-    if link is not None and session.mode is Mode.FILE:
-        link.send(protocol.control(ControlByte.IDLE), Origin.UPLOAD)
-        session.note_mode(None)  # polling resumes and learns the mode
+    if link is None or session.mode is not Mode.FILE:
+        return
+    if back_to is Mode.FILE and not job.cancelled:
+        return  # it was in file mode before the job (a mode change, or a transfer told to stay there)
+    link.send(protocol.control(ControlByte.IDLE), Origin.UPLOAD)
+    session.note_mode(None)  # polling resumes and learns the mode
+    if back_to is Mode.DEBUG and not job.cancelled and session.state.is_open:
+        link.send(protocol.control(ControlByte.DEBUG), Origin.UPLOAD)

@@ -94,8 +94,8 @@ class JobRunner:
         with self._lock:
             return None if self._current is None else self._current.kind
 
-    def progress(self, job: Job, done: int, total: int) -> None:
-        self._emit(JobProgress(job.id, job.kind, done, total))
+    def progress(self, job: Job, done: int, total: int, detail: str = "") -> None:
+        self._emit(JobProgress(job.id, job.kind, done, total, detail))
 
     def cancel_all(self) -> None:
         """Cancel the running job and everything queued (after an emergency stop or a lost port)."""

@@ -49,7 +49,9 @@ from app.robot.params.model import RobotParameters
 M = TypeVar("M", bound=Message)  # the kind of reply a job waits for
 _log = logging.getLogger(__name__)
 # Jobs that write or read a file in file mode: only while one runs is file mode sure (and not polled).
-_TRANSFER_JOBS = frozenset({JobKind.UPLOAD, JobKind.READ_BACK, JobKind.READ_PARAMETERS})
+_TRANSFER_JOBS = frozenset(
+    {JobKind.UPLOAD, JobKind.READ_BACK, JobKind.READ_PARAMETERS, JobKind.BACKUP, JobKind.RESTORE}
+)
 # Modes in which the controller ignores lines, so `P=` queries go unanswered (protocol.md section 2).
 _DEAF_TO_LINES = frozenset({Mode.IDLE, Mode.FILE, Mode.RESET})
 # What a 0x05 answer or a control byte can be; any other byte written in file mode is file text.
@@ -471,8 +473,8 @@ class Session(MotionCommands):
     def submit(self, kind: JobKind, work: Callable[[Job], object]) -> Job:
         return self._jobs.submit(kind, work)
 
-    def progress(self, job: Job, done: int, total: int) -> None:
-        self._jobs.progress(job, done, total)
+    def progress(self, job: Job, done: int, total: int, detail: str = "") -> None:
+        self._jobs.progress(job, done, total, detail)
 
     def require_link(self) -> Link:
         link = self._link

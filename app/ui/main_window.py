@@ -283,6 +283,8 @@ class MainWindow(QMainWindow):
             JobKind.TEACH: self.tr("Teaching"),
             JobKind.READ_PARAMETERS: self.tr("Reading the controller's parameter file"),
             JobKind.FIRMWARE: self.tr("Asking the firmware version"),
+            JobKind.BACKUP: self.tr("The backup"),
+            JobKind.RESTORE: self.tr("The restore"),
         }[kind]
 
     @Slot(str)
