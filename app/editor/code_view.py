@@ -29,6 +29,7 @@ ZOOM_RANGE = (-6, 24)  # steps of one point from the starting size
 # marks and the problems list still show every finding.
 MAX_UNDERLINES = 2000
 _CURRENT_LINE = QColor("#fff8d6")
+_RUN_LINE = QColor("#c8e6c9")  # the line a running program executes (run monitor): green, not the cursor's
 _MARK = {Severity.ERROR: QColor("#d32f2f"), Severity.WARNING: QColor("#f9a825")}
 _GUTTER_PAD = 4  # px either side of the numbers
 _MARK_WIDTH = 4  # px: the coloured bar of a line with findings
@@ -60,6 +61,8 @@ class CodeView(QPlainTextEdit):
         self._zoom = 0
         self._marks: dict[int, Severity] = {}  # 0-based block number → the most severe finding there
         self._underlines: list[QTextEdit.ExtraSelection] = []
+        self._search_marks: list[QTextEdit.ExtraSelection] = []  # the find bar's matches
+        self._run_line: int | None = None  # 0-based block the run monitor shows executing
         self.gutter = _Gutter(self)
         self.blockCountChanged.connect(self._fit_gutter)
         self.updateRequest.connect(self._scroll_gutter)
@@ -245,7 +248,49 @@ class CodeView(QPlainTextEdit):
         current.format.setProperty(QTextFormat.Property.FullWidthSelection, True)
         current.cursor = self.textCursor()
         current.cursor.clearSelection()
-        self.setExtraSelections([current, *self._underlines])
+        # Matches under the underlines: a finding inside a match stays visible.
+        self.setExtraSelections([current, *self._run_selection(), *self._search_marks, *self._underlines])
+
+    def show_search_marks(self, marks: list[QTextEdit.ExtraSelection]) -> None:
+        """The find bar's highlighted matches, beside the current line and the findings' underlines."""
+        self._search_marks = marks
+        self._refresh_selections()
+
+    # --- the executing line (run monitor) ----------------------------------------------------------
+
+    def show_run_line(self, number: int | None) -> None:
+        """Mark 1-based line `number` as the one executing and scroll it into view (the cursor stays where
+        the technician left it); None takes the mark away."""
+        block = self.document().findBlockByNumber(number - 1) if number is not None else None
+        self._run_line = block.blockNumber() if block is not None and block.isValid() else None
+        self._refresh_selections()
+        if self._run_line is not None:
+            self._scroll_to_block(self._run_line)
+
+    def run_line(self) -> int | None:
+        """The 1-based line marked executing, or None."""
+        return None if self._run_line is None else self._run_line + 1
+
+    def _run_selection(self) -> list[QTextEdit.ExtraSelection]:
+        if self._run_line is None:
+            return []
+        block = self.document().findBlockByNumber(self._run_line)
+        if not block.isValid():
+            return []
+        selection = QTextEdit.ExtraSelection()
+        selection.format.setBackground(_RUN_LINE)
+        selection.format.setProperty(QTextFormat.Property.FullWidthSelection, True)
+        selection.cursor = QTextCursor(block)
+        return [selection]
+
+    def _scroll_to_block(self, number: int) -> None:
+        # Without wrapping a vertical scroll step is one line: the first visible line is the bar's value.
+        bar = self.verticalScrollBar()
+        height = max(1, self.fontMetrics().height())
+        shown = max(1, self.viewport().height() // height)
+        first = self.firstVisibleBlock().blockNumber()
+        if not first <= number < first + shown:
+            bar.setValue(max(0, number - shown // 2))
 
     # --- the gutter ---------------------------------------------------------------------------------
 
