@@ -10,6 +10,7 @@ from PySide6.QtGui import QTextCursor
 from PySide6.QtWidgets import QVBoxLayout, QWidget
 
 from app.editor.code_view import CodeView
+from app.editor.find_bar import FindBar
 from app.editor.highlighter import ProgramHighlighter
 from app.editor.live_check import DEBOUNCE_MS, CheckResult, LiveCheck
 from app.findings import Finding, Fix
@@ -33,6 +34,8 @@ class ProgramEditor(QWidget):
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(self.view)
+        self.find_bar = FindBar(self.view, self, self)  # below the view: opening it does not move the text
+        layout.addWidget(self.find_bar)
 
     @property
     def findings(self) -> tuple[Finding, ...]:
