@@ -1,4 +1,5 @@
-"""`python -m app`: the GUI, or a subcommand (sim, ports, params, kin, lint)."""
+"""`python -m app`: the GUI, or a subcommand (sim, ports, upload, read, backup, restore, params, kin,
+lint)."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ import sys
 from app import __version__
 from app.command_line import prepare_streams, run_to_closed_pipe
 from app.device import cli as device_cli
+from app.device import transfer_cli
 from app.program import cli as program_cli
 from app.robot import cli as robot_cli
 
@@ -24,6 +26,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--lang", choices=("en", "zh"), help="language of the window (default: the system's)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     device_cli.register(sub)
+    transfer_cli.register(sub)
     robot_cli.register(sub)
     program_cli.register(sub)
     return parser

@@ -60,8 +60,8 @@ SLOT_READ_MAX_BYTES = 65_536  # asked of a run or homing slot by a backup: more 
 # empty where no byte has come this long after the request has left the port, and a body as complete
 # where no further byte has come this long. Check on hardware how soon a controller starts to answer
 # (the vendor says nothing): USB adapters deliver in 16 ms slices, a flash read may add some.
-READ_EMPTY_QUIET_S = 0.25
-READ_END_QUIET_S = 0.25
+READ_EMPTY_QUIET_S = 0.2
+READ_END_QUIET_S = 0.2
 FIRMWARE_TIMEOUT_S = 1.0  # `G09 COPYRIGHT` is answered by one text line, or the firmware is unknown
 
 
