@@ -74,13 +74,16 @@ def build_context(settings: Settings | None = None) -> StudioContext:
     return StudioContext(session, bridge, settings or Settings(), robot)
 
 
-def build_window(context: StudioContext, connect: str | None = None) -> MainWindow:
+def build_window(
+    context: StudioContext, connect: str | None = None, autosave_folder: Path | None = None
+) -> MainWindow:
     """The window for a context; connects at once where `connect` names a URL (`sim://`: the built-in
-    simulated controller with its state in the user's data folder)."""
+    simulated controller with its state in the user's data folder). Unsaved programs are autosaved to
+    `autosave_folder` (default: `autosave` in the data folder)."""
     state = data_folder() / "simulator"
     state.mkdir(parents=True, exist_ok=True)
     sim_url = simulator_url(state)
-    window = MainWindow(context, sim_url)
+    window = MainWindow(context, sim_url, autosave_folder)
     context.bridge.setParent(window)
     context.robot.setParent(window)
     if connect:
@@ -104,6 +107,9 @@ def run_gui(connect: str | None = None, lang: str | None = None) -> int:
     window = build_window(context, connect)
     instance.show_on_request(window)
     window.show()
+    # Only now, this the one instance holding the lock: whatever is in the autosave folder was left by a
+    # run that ended without saving (a crash or a kill), never by a window still open.
+    window.offer_restore()
     try:
         return app.exec()
     finally:

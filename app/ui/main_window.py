@@ -3,6 +3,8 @@ status bar, and forwards; each panel is its own module, the named layouts are la
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from PySide6.QtCore import QByteArray, Qt, Slot
 from PySide6.QtGui import QAction, QCloseEvent, QKeySequence
 from PySide6.QtWidgets import (
@@ -10,8 +12,6 @@ from PySide6.QtWidgets import (
     QDockWidget,
     QMainWindow,
     QMessageBox,
-    QPlainTextEdit,
-    QTabWidget,
     QVBoxLayout,
     QWidget,
 )
@@ -19,6 +19,9 @@ from PySide6.QtWidgets import (
 from app import __version__
 from app.device.events import InternalError, JobFinished, JobKind
 from app.device.messages import Mode
+from app.editor.autosave import Autosave, RestoreOffer
+from app.editor.documents import DocumentTabs, RecentFiles
+from app.editor.problems_panel import ProblemsPanel
 from app.ui import settings as keys
 from app.ui.connect_bar import ConnectBar
 from app.ui.connection_controller import ConnectionController
@@ -36,12 +39,15 @@ from app.ui.position_panel import PositionPanel
 from app.ui.safety_panel import SafetyPanel
 from app.ui.speed_panel import SpeedPanel
 from app.ui.teach_action import insert_taught_line
+from app.ui.user_folders import data_folder
 from app.widgets.elided_label import ElidedLabel
 from app.widgets.mode_buttons import mode_name
 
 
 class MainWindow(QMainWindow):
-    def __init__(self, context: StudioContext, simulator_url: str) -> None:
+    def __init__(
+        self, context: StudioContext, simulator_url: str, autosave_folder: Path | None = None
+    ) -> None:
         super().__init__()
         self._context = context
         self.setWindowTitle(self.tr("RobotAnno Studio"))
@@ -50,19 +56,19 @@ class MainWindow(QMainWindow):
 
         self.connect_bar = ConnectBar(simulator_url, self)
         self.status = ConnectionStatus(self)
-        self.program_text = QPlainTextEdit(self)  # the program editor takes this place in a later issue
-        self.program_text.setObjectName("program_text")
-        self.program_text.setPlaceholderText(self.tr("Program: taught points are inserted at the cursor"))
         central = QWidget(self)
         column = QVBoxLayout(central)
         column.setContentsMargins(0, 0, 0, 0)
         self.connection = ConnectionController(context, self.connect_bar, self.status, central)
         column.addWidget(self.connection.banner)
-        # The workspace: tabs of documents (the program now; parameter files, the arm view, plots later).
-        self.documents = QTabWidget(central)
-        self.documents.setObjectName("documents")
-        self.documents.setDocumentMode(True)
-        self.documents.addTab(self.program_text, self.tr("Program"))
+        # The workspace: tabs of documents (programs now; parameter files, the arm view, plots later).
+        recent = RecentFiles(lambda: context.settings.get(keys.RECENT_FILES),
+                             lambda paths: context.settings.set(keys.RECENT_FILES, paths))  # fmt: skip
+        self.documents = DocumentTabs(recent, central)
+        self.documents.set_parameters(context.robot.parameters)
+        self.documents.new_document()
+        self.documents.drops.watch(self)  # files dropped anywhere on the window open
+        self.autosave = Autosave(self.documents, autosave_folder or data_folder() / "autosave", self)
         column.addWidget(self.documents, 1)
         self.setCentralWidget(central)
 
@@ -83,6 +89,10 @@ class MainWindow(QMainWindow):
         self.console.confirm_motion = self.device_panel.motion_confirmed  # !RUN asks as the Run button does
         bottom = Qt.DockWidgetArea.BottomDockWidgetArea
         self._add_dock(self.tr("Console"), "console_dock", self.console, bottom)
+        self.problems = ProblemsPanel(self)
+        self.problems.set_editor(self.documents.current_editor())
+        self._add_dock(self.tr("Problems"), "problems_dock", self.problems, bottom)
+        self.tabifyDockWidget(self.docks["console_dock"], self.docks["problems_dock"])
         self.tabifyDockWidget(self.docks["speed_dock"], self.docks["safety_dock"])
         self.docks["speed_dock"].raise_()
 
@@ -94,6 +104,7 @@ class MainWindow(QMainWindow):
         self.parameter_reader = ControllerParameterReader(context, self)
         self.parameter_source = ParameterSourceLabel(context.robot, self.parameter_reader, self)
         self.statusBar().addPermanentWidget(self.status)
+        self.statusBar().addPermanentWidget(self.documents.encoding_box)
         self.statusBar().addPermanentWidget(self.parameter_source)
         self.statusBar().addPermanentWidget(self._servo)
         self.statusBar().addPermanentWidget(self._safety)
@@ -109,6 +120,9 @@ class MainWindow(QMainWindow):
         self.device_panel.estop_sent.connect(self._show_emergency_stop)
         self._estop_text = ""
         context.robot.changed.connect(self._show_safety)
+        context.robot.changed.connect(self._share_parameters)
+        self.documents.current_changed.connect(self._follow_document)
+        self.autosave.failed.connect(self._show_autosave_failure)
         self._failure_shown: tuple[JobKind, str] | None = None  # the job failure the status bar shows
         context.bridge.job_finished.connect(self._on_job_finished)
         context.bridge.internal_error.connect(self._show_internal_error)
@@ -154,6 +168,14 @@ class MainWindow(QMainWindow):
     def _build_menus(self) -> None:
         bar = self.menuBar()
         file_menu = bar.addMenu(self.tr("&File"))
+        docs = self.documents
+        file_menu.addAction(self._action(self.tr("&New"), docs.new_document, QKeySequence.StandardKey.New))
+        file_menu.addAction(self._action(self.tr("&Open…"), docs.open_dialog, QKeySequence.StandardKey.Open))
+        file_menu.addMenu(docs.recent_menu)
+        file_menu.addAction(self._action(self.tr("&Save"), docs.save, QKeySequence.StandardKey.Save))
+        file_menu.addAction(self._action(self.tr("Save &as…"), docs.save_as, "Ctrl+Shift+S"))
+        file_menu.addAction(self._action(self.tr("&Close tab"), docs.close_document, "Ctrl+W"))
+        file_menu.addSeparator()
         file_menu.addAction(self._action(self.tr("Use a &parameter file…"), self.parameter_reader.open_file))
         file_menu.addAction(self._action(self.tr("&Quit"), self.close, QKeySequence.StandardKey.Quit))
 
@@ -289,9 +311,36 @@ class MainWindow(QMainWindow):
 
     @Slot(str)
     def _insert_taught_line(self, line: str) -> None:
-        insert_taught_line(self.program_text, line)
+        editor = self.documents.current_editor() or self.documents.new_document().editor
+        insert_taught_line(editor.view, line)
+
+    # --- documents ------------------------------------------------------------------------------
+    @Slot()
+    def _share_parameters(self) -> None:
+        self.documents.set_parameters(self._context.robot.parameters)
+
+    @Slot(object)
+    def _follow_document(self, _document: object) -> None:
+        self.problems.set_editor(self.documents.current_editor())
+
+    @Slot(str)
+    def _show_autosave_failure(self, text: str) -> None:
+        self.statusBar().showMessage(text, 30_000)
+
+    def offer_restore(self) -> RestoreOffer | None:
+        """At start (this the only instance): the buffers a crash or a kill left unsaved, offered back in a
+        dialog that does not block the window. None where there are none."""
+        if not self.autosave.found:
+            return None
+        offer = RestoreOffer(self.autosave, self)
+        offer.setModal(False)
+        offer.show()
+        return offer
 
     def closeEvent(self, event: QCloseEvent) -> None:
+        if not self.documents.close_all():  # the user cancelled, or a save failed: the window stays
+            event.ignore()
+            return
         self.jog_panel.stop_all_motion()  # a held jog never outlives the window
         self.console.shutdown()
         self.save_layout()

@@ -47,6 +47,7 @@ SPEED_PRESETS: Setting[dict[str, dict[str, int]]] = Setting(
 CONSOLE_HISTORY: Setting[list[str]] = Setting("console/history", [])
 CONSOLE_HIDE_POLLS: Setting[bool] = Setting("console/hide_polls", True)
 TEACH_CARTESIAN: Setting[bool] = Setting("teach/cartesian", False)
+RECENT_FILES: Setting[list[str]] = Setting("editor/recent_files", [])  # program files, newest first
 
 
 class Settings:

@@ -29,13 +29,15 @@ def open_window(qtbot, tmp_path: Path, connect: str | None = None) -> MainWindow
     """A shown main window with its own settings file; `connect` as `--connect` takes it."""
     create_application([])
     context = build_context(studio_settings(tmp_path))
-    window = build_window(context, connect)
+    window = build_window(context, connect, tmp_path / "autosave")
     qtbot.addWidget(window)
     window.show()
     return window
 
 
 def close_window(window: MainWindow) -> None:
+    for document in window.documents.documents():
+        document.set_unsaved(False)  # a question about unsaved programs would block here (tested on its own)
     window.close()
     window.context.session.close()
 

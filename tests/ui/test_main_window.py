@@ -100,8 +100,8 @@ def test_escape_sends_the_emergency_stop_from_anywhere(qtbot, window: MainWindow
     qtbot.waitUntil(lambda: window.context.session.mode is Mode.IDLE, timeout=5000)
     window.activateWindow()
     qtbot.waitUntil(window.isActiveWindow, timeout=3000)
-    window.program_text.setFocus()
-    QTest.keyClick(window.program_text, Qt.Key.Key_Escape)
+    window.documents.current_editor().view.setFocus()
+    QTest.keyClick(window.documents.current_editor().view, Qt.Key.Key_Escape)
     qtbot.waitUntil(lambda: b"\x18" in traffic, timeout=3000)  # the vendor's file has _flagSoftRst=1
     # 0x18 only after the stop and 0x10: alone it stops nothing where o14 has no relay to NRST.
     stop = [d for d in traffic if d != b"\x05"]

@@ -8,8 +8,9 @@ import pytest
 from motion_fixtures import MotionStudio, enter_debug_mode, open_studio
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QPlainTextEdit, QVBoxLayout, QWidget
+from studio_fixtures import close_window, connect_sim, open_window
 
-from app.device.messages import TeachForm
+from app.device.messages import Mode, TeachForm
 from app.ui.position_panel import PositionPanel
 from app.ui.teach_action import insert_taught_line
 
@@ -119,3 +120,30 @@ def test_taught_lines_go_in_at_the_cursor_as_lines_of_their_own(qtbot) -> None:
     editor.setTextCursor(cursor)
     insert_taught_line(editor, "C")
     assert editor.toPlainText() == "G06 T=500\nA\nB\nC\nG00 J1=0"
+
+
+def test_teach_in_the_window_goes_into_the_current_tab_at_the_cursor_or_a_new_tab(qtbot, tmp_path) -> None:
+    window = open_window(qtbot, tmp_path)
+    try:
+        connect_sim(qtbot, window, tmp_path)
+        assert window.context.session.set_mode(Mode.DEBUG).result(5) is Mode.DEBUG
+        qtbot.waitUntil(window.position_panel.teach_action.isEnabled, timeout=5000)
+        documents = window.documents
+        first = documents.current_document()
+        second = documents.new_document("G06 T=500\nG00 J1=0\n", title="pick")
+        cursor = second.editor.view.textCursor()
+        cursor.setPosition(3)  # inside the first line: the point goes in after it
+        second.editor.view.setTextCursor(cursor)
+        window.position_panel.teach_button.click()
+        qtbot.waitUntil(lambda: POWER_ON_JOINT_LINE in second.editor.text(), timeout=5000)
+        assert second.editor.text() == f"G06 T=500\n{POWER_ON_JOINT_LINE}\nG00 J1=0\n"
+        assert second.unsaved and first.editor.text() == ""
+        for document in documents.documents():
+            document.set_unsaved(False)
+            documents.close_document(document)
+        assert documents.current_editor() is None
+        window.position_panel.teach_button.click()  # no tab open: one is made for it
+        qtbot.waitUntil(lambda: documents.current_editor() is not None, timeout=5000)
+        assert documents.current_editor().text() == POWER_ON_JOINT_LINE + "\n"
+    finally:
+        close_window(window)

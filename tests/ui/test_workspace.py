@@ -83,7 +83,7 @@ def test_jog_stop_console_and_status_bar_are_on_a_laptop_screen(window: MainWind
         window.docks["position_dock"].widget().ensureWidgetVisible(teach)
         _settle()
     assert _fully_shown(teach)
-    assert _fully_shown(window.program_text)
+    assert _fully_shown(window.documents.current_editor().view)
 
 
 def test_each_layout_is_remembered_and_reset(qtbot, tmp_path) -> None:
