@@ -239,6 +239,23 @@ class DocumentTabs(QTabWidget):
         self.setCurrentWidget(editor)
         return document
 
+    # --- the File menu's actions (no arguments: a QAction's `checked` must not land in a parameter) --
+    @Slot()
+    def new_tab(self) -> None:
+        self.new_document()
+
+    @Slot()
+    def save_current(self) -> None:
+        self.save()
+
+    @Slot()
+    def save_current_as(self) -> None:
+        self.save_as()
+
+    @Slot()
+    def close_current(self) -> None:
+        self.close_document()
+
     # --- files ----------------------------------------------------------------------------------
     @Slot()
     def open_dialog(self) -> None:

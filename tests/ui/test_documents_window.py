@@ -72,3 +72,12 @@ def test_a_file_dropped_on_the_window_opens_in_a_tab(window: MainWindow, tmp_pat
     QApplication.sendEvent(window, QDropEvent(QPointF(5, 5), Qt.DropAction.CopyAction, mime, buttons, keys))
     assert window.documents.current_document().path == path
     assert window.documents.current_editor().text() == "G06 T=1\n"
+
+
+def test_the_new_and_close_tab_actions_work_from_the_menu(window: MainWindow) -> None:
+    actions = {a.text(): a for a in window.menuBar().actions()[0].menu().actions()}
+    before = len(window.documents.documents())
+    actions["&New"].trigger()  # a QAction passes `checked`: it must not become the new tab's text
+    assert len(window.documents.documents()) == before + 1 and window.documents.current_editor().text() == ""
+    actions["&Close tab"].trigger()
+    assert len(window.documents.documents()) == before
