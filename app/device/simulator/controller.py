@@ -87,6 +87,7 @@ class SimulatedController:
         self._teach_pending = False
         self._reset_move: Activity | None = None
         self.soft_resets = 0
+        self._program_span: tuple[float, float | None] | None = None  # run/homing entered, left
 
     # --- flash --------------------------------------------------------------------------------
     def _load_flash(self) -> None:
@@ -192,6 +193,18 @@ class SimulatedController:
     def paused(self) -> bool:
         with self.lock:
             return self._pause is not None
+
+    @property
+    def program_span(self) -> tuple[float, float | None] | None:
+        """When run or homing mode was last entered and left (controller seconds; None while in it), or
+        None before the first run: the simulated time a program took."""
+        with self.lock:
+            return self._program_span
+
+    def registers(self) -> tuple[int | float, ...]:
+        """V0 … V511 as they stand."""
+        with self.lock:
+            return tuple(self.machine.registers.values)
 
     def slot(self, slot: Slot | str) -> StoredFile | None:
         """What a slot holds (None: never written); `slot` a Slot or its name (`T_5`, `ST`, `INI`, `oq`)."""
@@ -311,6 +324,8 @@ class SimulatedController:
             self._go_idle()
 
     def _go_idle(self) -> None:
+        if self._program_span is not None and self._program_span[1] is None:
+            self._program_span = (self._program_span[0], self._time)
         self._drop_lines()
         self._pause = None
         self._runner.load(None)
@@ -330,6 +345,8 @@ class SimulatedController:
         slot = {Mode.RUN: RUN_FILE, Mode.HOMING: HOMING}.get(mode)
         self._runner.load(self._program(slot) if slot is not None else None)
         self._mode = mode
+        if slot is not None:
+            self._program_span = (self._time, None)
 
     def _on_stop(self, pause: Pause) -> None:
         mode = self._mode
