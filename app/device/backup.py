@@ -146,7 +146,9 @@ def backup(
                     n, twice = conventions.PARAMETER_READ_MAX_BYTES, True
                 else:
                     n, twice = conventions.SLOT_READ_MAX_BYTES, False
-                bodies[slot] = read_in_file_mode(session, job, slot, n, BATCH_READ, twice=twice)
+                bodies[slot] = read_in_file_mode(
+                    session, job, slot, n, BATCH_READ, twice=twice, byte_progress=False
+                )
             session.progress(job, len(slots), len(slots))
         target = _new_folder(folder)
         made = write_backup(target, bodies, firmware, records, session.encoding)

@@ -145,7 +145,7 @@ def _send(
         )
     verified = False
     if verify:
-        back = _read(session, job, slot, len(body_bytes), SINGLE_READ, lambda done, total: None)
+        back = _read(session, job, slot, len(body_bytes), SINGLE_READ, _no_progress)
         if back != body_bytes:
             raise VerifyFailed(slot, body_bytes, back)
         verified = True
@@ -189,7 +189,7 @@ def read_slots(session: Session, slots: list[Slot], n: int, *, restore_mode: boo
         with file_mode(session, job, restore_mode=restore_mode):
             for i, slot in enumerate(slots):
                 session.progress(job, i, len(slots), slot.wire_name)
-                out[slot] = read_in_file_mode(session, job, slot, n, BATCH_READ)
+                out[slot] = read_in_file_mode(session, job, slot, n, BATCH_READ, byte_progress=False)
             session.progress(job, len(slots), len(slots))
         return out
 
@@ -214,12 +214,21 @@ def read_slot(
 
 
 def read_in_file_mode(
-    session: Session, job: Job, slot: Slot, n: int, timings: ReadTimings = SINGLE_READ, *, twice: bool = False
+    session: Session,
+    job: Job,
+    slot: Slot,
+    n: int,
+    timings: ReadTimings = SINGLE_READ,
+    *,
+    twice: bool = False,
+    byte_progress: bool = True,
 ) -> bytes:
-    """Inside a job, in file mode: up to `n` bytes of `slot` (see `read_slot`)."""
-    body = _read(session, job, slot, n, timings)
+    """Inside a job, in file mode: up to `n` bytes of `slot` (see `read_slot`). `byte_progress`: the job's
+    progress counts the bytes of this read (off where the job counts slots)."""
+    report = None if byte_progress else _no_progress
+    body = _read(session, job, slot, n, timings, report)
     if twice:
-        again = _read(session, job, slot, n, timings)
+        again = _read(session, job, slot, n, timings, report)
         if again != body:
             raise JobFailed(
                 Text(
@@ -268,6 +277,10 @@ def _mode_before(session: Session, job: Job) -> Mode:
         )
     # Reset drives home and ends in idle by itself (change_mode waits for it): idle is what to go back to.
     return Mode.IDLE if mode is Mode.RESET else mode
+
+
+def _no_progress(done: int, total: int) -> None:
+    pass
 
 
 def _is_file_reply(message: Message) -> bool:
