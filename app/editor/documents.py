@@ -19,7 +19,7 @@ from app.robot.params.model import RobotParameters
 
 UNSAVED_MARK = " •"
 RECENT_LIMIT = 10
-FILE_FILTER = "Programs (*.txt *.prg *.nc *.pro);;All files (*)"
+FILE_PATTERNS = "*.txt *.prg *.nc *.pro"
 
 
 @dataclass(frozen=True)
@@ -259,7 +259,9 @@ class DocumentTabs(QTabWidget):
     # --- files ----------------------------------------------------------------------------------
     @Slot()
     def open_dialog(self) -> None:
-        paths, _ = QFileDialog.getOpenFileNames(self, self.tr("Open program"), self._folder(), FILE_FILTER)
+        paths, _ = QFileDialog.getOpenFileNames(
+            self, self.tr("Open program"), self._folder(), self._file_filter()
+        )
         for path in paths:
             self.open_file(Path(path))
 
@@ -300,7 +302,9 @@ class DocumentTabs(QTabWidget):
             return False
         if path is None:
             suggested = str(document.path or Path(self._folder()) / f"{document.title}.txt")
-            chosen, _ = QFileDialog.getSaveFileName(self, self.tr("Save program as"), suggested, FILE_FILTER)
+            chosen, _ = QFileDialog.getSaveFileName(
+                self, self.tr("Save program as"), suggested, self._file_filter()
+            )
             if not chosen:
                 return False
             path = Path(chosen)
@@ -398,6 +402,9 @@ class DocumentTabs(QTabWidget):
             action.triggered.connect(lambda _checked=False, chosen=path: self.open_file(chosen))
         if not paths:
             self.recent_menu.addAction(self.tr("(none)")).setEnabled(False)
+
+    def _file_filter(self) -> str:
+        return self.tr("Programs ({patterns});;All files (*)").format(patterns=FILE_PATTERNS)
 
     def _folder(self) -> str:
         recent = self.recent_files()
