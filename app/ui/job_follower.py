@@ -45,7 +45,8 @@ class JobFollower(QObject):
     ) -> None:
         super().__init__(parent)
         self._clock = clock
-        self.job: Job | None = None
+        self.job: Job | None = None  # the job followed now; None once it has ended
+        self.last_job: Job | None = None  # the job followed last, running or ended (its result, its error)
         self._phase_total = -1
         self._phase_start = (0.0, 0)  # time and bytes done when the phase began
         bridge.job_progress.connect(self._on_progress)
@@ -56,7 +57,7 @@ class JobFollower(QObject):
         return self.job is not None
 
     def follow(self, job: Job) -> None:
-        self.job = job
+        self.job = self.last_job = job
         self._phase_total = -1
 
     def cancel(self) -> None:

@@ -14,7 +14,7 @@ from app.ui import settings as keys
 from app.ui.settings import Settings
 
 # Bump when docks are added or renamed, or a default changes, so that an old saved state is not applied.
-LAYOUT_VERSION = 5
+LAYOUT_VERSION = 6
 
 Area = Qt.DockWidgetArea
 _VERTICAL, _HORIZONTAL = Qt.Orientation.Vertical, Qt.Orientation.Horizontal
@@ -40,17 +40,18 @@ class Arrangement:
 DEFAULTS: dict[Layout, Arrangement] = {
     Layout.JOG_AND_TEACH: Arrangement((
         (Area.LeftDockWidgetArea, ("jog_dock",), 500),
-        (Area.RightDockWidgetArea, ("position_dock", "speed_dock", "device_dock", "safety_dock"), 430),
+        (Area.RightDockWidgetArea,
+         ("position_dock", "speed_dock", "device_dock", "safety_dock", "slots_dock"), 430),
         (Area.BottomDockWidgetArea, ("console_dock", "problems_dock"), 190),
     )),
     Layout.PROGRAM: Arrangement((
-        (Area.RightDockWidgetArea, ("device_dock", "position_dock", "jog_dock", "speed_dock", "safety_dock"),
-         420),
+        (Area.RightDockWidgetArea, ("device_dock", "slots_dock", "position_dock", "jog_dock", "speed_dock",
+                                    "safety_dock"), 420),
         (Area.BottomDockWidgetArea, ("problems_dock", "console_dock"), 220),
     )),
     Layout.MONITOR: Arrangement((
         (Area.LeftDockWidgetArea, ("device_dock", "speed_dock", "jog_dock"), 330),
-        (Area.RightDockWidgetArea, ("position_dock", "safety_dock"), 430),
+        (Area.RightDockWidgetArea, ("position_dock", "safety_dock", "slots_dock"), 430),
         (Area.BottomDockWidgetArea, ("console_dock", "problems_dock"), 260),
     )),
 }  # fmt: skip

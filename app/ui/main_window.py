@@ -37,6 +37,7 @@ from app.ui.layouts import LayoutSwitcher, scrolling
 from app.ui.parameter_source_label import ParameterSourceLabel
 from app.ui.position_panel import PositionPanel
 from app.ui.safety_panel import SafetyPanel
+from app.ui.slot_actions import SlotActions
 from app.ui.speed_panel import SpeedPanel
 from app.ui.teach_action import insert_taught_line
 from app.ui.user_folders import data_folder
@@ -92,6 +93,11 @@ class MainWindow(QMainWindow):
         self.problems = ProblemsPanel(self)
         self.problems.set_editor(self.documents.current_editor())
         self._add_dock(self.tr("Problems"), "problems_dock", self.problems, bottom)
+        # Uploads, read-backs, the slot manager and backups; what this PC wrote where is kept in slots.json.
+        self.slot_actions = SlotActions(context, self.documents, data_folder() / "slots.json",
+                                        data_folder() / "backups", lambda: self.parameter_reader.firmware,
+                                        self)  # fmt: skip
+        self._add_dock(self.tr("Slots"), "slots_dock", self.slot_actions.manager, right)
         self.tabifyDockWidget(self.docks["console_dock"], self.docks["problems_dock"])
         self.tabifyDockWidget(self.docks["speed_dock"], self.docks["safety_dock"])
         self.docks["speed_dock"].raise_()
@@ -213,6 +219,10 @@ class MainWindow(QMainWindow):
         controller.addSeparator()
         controller.addAction(self._action(self.tr("&Pause"), self.device_panel.pause.click, "F7"))
         controller.addAction(self._action(self.tr("C&ontinue"), self.device_panel.resume.click, "F8"))
+
+        slots_menu = bar.addMenu(self.tr("&Slots"))
+        slots_menu.addActions(self.slot_actions.actions)
+        slots_menu.addAction(self.docks["slots_dock"].toggleViewAction())
 
         self.toolbar = self.addToolBar(self.tr("Connection"))
         self.toolbar.setObjectName("connection_toolbar")

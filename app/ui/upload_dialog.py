@@ -24,7 +24,7 @@ from PySide6.QtWidgets import (
 from app.device import protocol
 from app.device.events import JobFinished
 from app.device.file_transfer import VerifyFailed, upload
-from app.device.jobs import Job, JobCancelled
+from app.device.jobs import JobCancelled
 from app.device.protocol import Slot as ControllerSlot
 from app.editor.program_editor import ProgramEditor
 from app.ui.context import StudioContext
@@ -70,11 +70,10 @@ class UploadDialog(QDialog):
         self.setObjectName("upload_dialog")
         self.setWindowTitle(self.tr("Upload a program"))
         self._context = context
-        self._editor = editor
+        self._editor: ProgramEditor | None = editor
         self._message_length = 0  # bytes of header and body: the progress of the sending phase
         self._body = b""
         self._started: tuple[ControllerSlot, str] | None = None
-        self._job: Job | None = None
         self.confirmation: QMessageBox | None = None
         self.follower = JobFollower(context.bridge, self)
         self.follower.progressed.connect(self._on_progress)
@@ -143,7 +142,9 @@ class UploadDialog(QDialog):
         self.override.toggled.connect(self._refresh)
         editor.view.textChanged.connect(self._refresh)
         editor.findings_changed.connect(self._refresh)
+        editor.destroyed.connect(self._on_editor_gone)
         context.bridge.state_changed.connect(self._refresh)
+        self.finished.connect(self._detach)
         if not editor.live_check.current:
             editor.live_check.check_now()  # the verdict of the text as it stands, not of an older one
         self._refresh()
@@ -151,7 +152,8 @@ class UploadDialog(QDialog):
     # --- what would be sent -------------------------------------------------------------------------
     def errors(self) -> int:
         """Errors the checker reports in the text (as of its latest check)."""
-        return sum(1 for finding in self._editor.findings if finding.is_error)
+        editor = self._editor
+        return 0 if editor is None else sum(1 for finding in editor.findings if finding.is_error)
 
     def _problem(self) -> str:
         """Why the upload cannot start now; empty where it can."""
@@ -161,7 +163,7 @@ class UploadDialog(QDialog):
             return self.tr("Choose the slot to write.")
         if not self.name.text().strip():
             return self.tr("The file needs a name: the controller stores it with the program.")
-        if not self._editor.live_check.current:
+        if self._editor is None or not self._editor.live_check.current:
             return self.tr("Checking the program…")
         if self.errors() and not self.override.isChecked():
             return self.tr("The checker reports {count} errors: fix them (see Problems), or tick the "
@@ -169,7 +171,21 @@ class UploadDialog(QDialog):
         return ""
 
     @Slot()
+    def _detach(self, *_args: object) -> None:
+        """Closed: this dialog no longer looks at the editor (the tab may close while it is kept)."""
+        self._editor = None
+
+    @Slot()
+    def _on_editor_gone(self) -> None:
+        """The tab was closed: there is nothing left to upload (one under way goes on, its text was taken)."""
+        self._editor = None
+        if not self.follower.running:
+            self.close()
+
+    @Slot()
     def _refresh(self, *_args: object) -> None:
+        if self._editor is None:
+            return
         running = self.follower.running
         slot = chosen(self.slot)
         encoding = self._context.session.encoding
@@ -237,7 +253,8 @@ class UploadDialog(QDialog):
 
     def _upload(self) -> None:
         slot = chosen(self.slot)
-        assert slot is not None
+        if slot is None or self._editor is None:
+            return
         name = self.name.text().strip()
         text = self._editor.text()
         session = self._context.session
@@ -248,7 +265,6 @@ class UploadDialog(QDialog):
             self.status.setText(self.tr("This program cannot be sent: {reason}").format(reason=exc))
             return
         self._started = (slot, name)
-        self._job = job
         self.diff.hide()
         self.diff.clear()
         self.progress.setValue(0)
@@ -314,7 +330,7 @@ class UploadDialog(QDialog):
 
     def _failure(self, event: JobFinished) -> BaseException | None:
         """The exception the job ended with (it has ended: its future is done)."""
-        job = self._job
+        job = self.follower.last_job
         if job is None or job.id != event.job_id or not job.future.done():
             return None
         return job.future.exception(0)
