@@ -22,6 +22,7 @@ from app.device.messages import Mode
 from app.editor.autosave import Autosave, RestoreOffer
 from app.editor.documents import DocumentTabs, RecentFiles
 from app.editor.problems_panel import ProblemsPanel
+from app.editor.program_editor import ProgramEditor
 from app.ui import settings as keys
 from app.ui.connect_bar import ConnectBar
 from app.ui.connection_controller import ConnectionController
@@ -36,10 +37,12 @@ from app.ui.language import message_language
 from app.ui.layouts import LayoutSwitcher, scrolling
 from app.ui.parameter_source_label import ParameterSourceLabel
 from app.ui.position_panel import PositionPanel
+from app.ui.run_monitor import RunMonitor, RunToolbar
 from app.ui.safety_panel import SafetyPanel
 from app.ui.slot_actions import SlotActions
 from app.ui.speed_panel import SpeedPanel
 from app.ui.teach_action import insert_taught_line
+from app.ui.try_on_simulator import TryOnSimulator
 from app.ui.user_folders import data_folder
 from app.widgets.elided_label import ElidedLabel
 from app.widgets.mode_buttons import mode_name
@@ -101,6 +104,13 @@ class MainWindow(QMainWindow):
         self.tabifyDockWidget(self.docks["console_dock"], self.docks["problems_dock"])
         self.tabifyDockWidget(self.docks["speed_dock"], self.docks["safety_dock"])
         self.docks["speed_dock"].raise_()
+        # The run monitor: the running program's tab follows the echoed lines; its toolbar above the tabs.
+        self.run_monitor = RunMonitor(context.bridge, self._running_editor, self)
+        pause, resume = self.device_panel.pause, self.device_panel.resume
+        stop = self.mode_buttons.button(Mode.IDLE)  # leaves run mode: pause, then 0x10 until idle
+        self.run_toolbar = RunToolbar(pause, resume, stop, self.run_monitor, central)
+        column.insertWidget(column.indexOf(self.documents), self.run_toolbar)
+        self.trial: TryOnSimulator | None = None
 
         # Elided where the window is narrow: a status text never widens the window.
         self._servo = ElidedLabel(parent=self)
@@ -219,6 +229,7 @@ class MainWindow(QMainWindow):
         controller.addSeparator()
         controller.addAction(self._action(self.tr("&Pause"), self.device_panel.pause.click, "F7"))
         controller.addAction(self._action(self.tr("C&ontinue"), self.device_panel.resume.click, "F8"))
+        controller.addAction(self._action(self.tr("&Try on simulator…"), self.try_on_simulator))
 
         slots_menu = bar.addMenu(self.tr("&Slots"))
         slots_menu.addActions(self.slot_actions.actions)
@@ -333,6 +344,28 @@ class MainWindow(QMainWindow):
     def _follow_document(self, _document: object) -> None:
         self.problems.set_editor(self.documents.current_editor())
 
+    def _running_editor(self, mode: Mode | None) -> ProgramEditor | None:
+        """The tab the run monitor follows: the one holding the running file (oq in homing mode, else the run
+        file T_0, also called ST), or the current tab where no tab holds it."""
+        for slot in ("OQ",) if mode is Mode.HOMING else ("T_0", "ST"):
+            document = self.documents.document_for_slot(slot)
+            if document is not None:
+                return document.editor
+        return self.documents.current_editor()
+
+    @Slot()
+    def try_on_simulator(self) -> None:
+        """The current tab's program on a private simulator, in a window of its own (one at a time)."""
+        editor = self.documents.current_editor()
+        if editor is None:
+            self.statusBar().showMessage(self.tr("Try on simulator: open a program first."), 10_000)
+            return
+        if self.trial is not None:
+            self.trial.shutdown()
+            self.trial.deleteLater()
+        self.trial = TryOnSimulator(self._context, editor, self)
+        self.trial.show()
+
     @Slot(str)
     def _show_autosave_failure(self, text: str) -> None:
         self.statusBar().showMessage(text, 30_000)
@@ -352,6 +385,8 @@ class MainWindow(QMainWindow):
             event.ignore()
             return
         self.jog_panel.stop_all_motion()  # a held jog never outlives the window
+        if self.trial is not None:
+            self.trial.shutdown()  # the private simulator's threads end with the window
         self.console.shutdown()
         self.save_layout()
         super().closeEvent(event)

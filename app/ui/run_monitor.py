@@ -88,11 +88,19 @@ class RunMonitor(QObject):
             self._editor.view.show_run_line(line)
             self.line_followed.emit(line)
 
+    @Slot()
+    def _on_editor_destroyed(self) -> None:
+        self._editor = None
+        self._follower = None
+
     def _follower_for(self, editor: ProgramEditor | None) -> RunFollower | None:
         if editor is not self._editor:
             if self._editor is not None:
                 self._editor.view.show_run_line(None)
+                self._editor.destroyed.disconnect(self._on_editor_destroyed)
             self._editor, self._follower = editor, None
+            if editor is not None:
+                editor.destroyed.connect(self._on_editor_destroyed)  # its tab closed during the run
         if editor is None:
             return None
         revision = editor.view.document().revision()

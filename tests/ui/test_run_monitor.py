@@ -9,6 +9,7 @@ from pathlib import Path
 
 import pytest
 from motion_fixtures import MotionStudio, open_studio
+from PySide6.QtWidgets import QLabel
 
 from app.device.file_transfer import upload
 from app.device.messages import Mode
@@ -131,3 +132,36 @@ def test_the_executing_line_is_kept_in_view_without_moving_the_cursor(qtbot) -> 
     view.show_run_line(301)
     assert view.firstVisibleBlock().blockNumber() + 1 == first  # in view already: no scrolling
     assert view.run_line() == 301
+
+
+def test_the_main_window_follows_the_run_in_the_current_tab_and_offers_the_trial(
+    qtbot, window, tmp_path
+) -> None:
+    from studio_fixtures import connect_sim
+
+    connect_sim(qtbot, window, tmp_path)
+    editor = window.documents.current_editor()
+    assert editor is not None
+    editor.set_text("G08 AGAIN:\nG06 T=100\nG08 AJMP AGAIN\n")
+    session = window.context.session
+    assert session.link is not None
+    controller = session.link.port.controller
+    assert upload(session, Slot.run(0), "loop", editor.text()).result(10).verified
+    assert session.set_mode(Mode.RUN).result(5) is Mode.RUN
+    for _ in range(100):
+        controller.advance(0.05)
+        qtbot.wait(1)
+        if editor.view.run_line() is not None:
+            break
+    assert editor.view.run_line() in (1, 2, 3)
+    toolbar = window.run_toolbar
+    assert toolbar.line.text().startswith("Executing line")
+    layout = window.centralWidget().layout()
+    assert layout.indexOf(toolbar) == layout.indexOf(window.documents) - 1  # just above the tabs
+    qtbot.waitUntil(toolbar.pause.isEnabled, timeout=5000)
+    window.try_on_simulator()
+    assert window.trial is not None and window.trial.isVisible()
+    assert (
+        window.trial.findChild(QLabel, "simulator_notice").text()
+        == "Simulator — no real controller is touched"
+    )
