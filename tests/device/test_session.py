@@ -170,11 +170,18 @@ def test_unplugged_mid_upload_is_lost_and_the_slot_is_intact(tmp_path) -> None:
     try:
         upload(session, Slot.run(3), "old", "G06 T=1\n").result(10)
         session.close()
-        session = connected_session(f"sim://?state={tmp_path}&clock=manual&disconnect_after=400").session
-        job = upload(session, Slot.run(3), "new", "G06 T=2 // " + "y" * 2000 + "\n")
-        with pytest.raises((JobFailed, JobCancelled)):
+        bench = connected_session(f"sim://?state={tmp_path}&clock=manual&disconnect_after=400")
+        session, controller = bench.session, bench.controller
+        body = "G06 T=2 // " + "y" * 2000 + "\n"
+        job = upload(session, Slot.run(3), "new", body)
+        with pytest.raises(JobFailed, match="the connection was lost during the upload to T_3"):
             job.result(10)
         assert wait_until(lambda: session.state is SessionState.LOST)
+        # The cable was pulled with a measured part of the body at the controller: its header and some of
+        # the `y`s, far from all of them (400 bytes both ways, polls included).
+        header = len(protocol.upload(Slot.run(3), "new", body)) - len(protocol.upload_body(body))
+        arrived = controller.bytes_received
+        assert header + 100 < arrived < 400
         session.close()
         bench = connected_session(f"sim://?state={tmp_path}&clock=manual")
         session, controller = bench.session, bench.controller
