@@ -10,8 +10,10 @@ from PySide6.QtGui import QTextCursor
 from PySide6.QtWidgets import QVBoxLayout, QWidget
 
 from app.editor.code_view import CodeView
+from app.editor.completion import ProgramCompleter
 from app.editor.find_bar import FindBar
 from app.editor.highlighter import ProgramHighlighter
+from app.editor.hover_help import HoverHelp
 from app.editor.live_check import DEBOUNCE_MS, CheckResult, LiveCheck
 from app.findings import Finding, Fix
 from app.program.fixes import apply_fixes
@@ -36,6 +38,8 @@ class ProgramEditor(QWidget):
         layout.addWidget(self.view)
         self.find_bar = FindBar(self.view, self, self)  # below the view: opening it does not move the text
         layout.addWidget(self.find_bar)
+        self.completion = ProgramCompleter(self.view)
+        self.hover_help = HoverHelp(self.view)
 
     @property
     def findings(self) -> tuple[Finding, ...]:
