@@ -1,6 +1,6 @@
 """Completion in a code view: instructions, keywords, the file's labels and registers, each with its help.
 
-The popup opens on Ctrl+Space, or by itself once two characters of a word are typed. A keystroke costs a
+The popup opens on Ctrl+Space, or by itself once a word starts with two letters. A keystroke costs a
 flag and, after a typed character, a look at the text before the cursor on its line; the labels are read
 from the text only when the popup opens."""
 
@@ -27,7 +27,7 @@ from app.program.lexer import lex_line
 from app.program.line_checks import REGISTER_MAX, UNASSIGNED_REGISTERS
 from app.program.tokens import TokenKind
 
-MIN_PREFIX = 2  # characters of a word before the popup opens by itself
+MIN_PREFIX = 2  # letters that start a word before the popup opens by itself
 _WORD_BEFORE = re.compile(r"\w+$")
 _UNSUPPORTED = frozenset({"G02", "G03", "G04"})  # read but flagged by the checker: not offered
 _ACCEPT_KEYS = frozenset({Qt.Key.Key_Return, Qt.Key.Key_Enter, Qt.Key.Key_Tab})
@@ -75,6 +75,7 @@ class ProgramCompleter(QObject):
         self._first_label_row = 0
         self._typed = False  # the last key typed a character: look whether a word is being written
         self._prefix = ""
+        self._labels_read_at: tuple[int, int] | None = None  # (line, column) of the word they were read for
         self.model = QStandardItemModel(self)
         self.completer = QCompleter(self.model, self)
         self.completer.setWidget(view)
@@ -138,11 +139,16 @@ class ProgramCompleter(QObject):
         """Open the popup for the word before the cursor (`forced`: also for a short or no word, Ctrl+Space).
         False where nothing is offered."""
         prefix = self._word_before_cursor()
-        if not forced and (len(prefix) < MIN_PREFIX or prefix[0].isdigit()):
+        if not forced and not _opens_by_itself(prefix):
             self.completer.popup().hide()
             return False
-        if not self.popup_visible:
+        cursor = self._view.textCursor()
+        word = (cursor.blockNumber(), cursor.positionInBlock() - len(prefix))
+        # The labels once per word typed: while a word that matches nothing grows, the text is not read
+        # again at each key (a 10,000-line file takes milliseconds).
+        if forced or (not self.popup_visible and word != self._labels_read_at):
             self._refresh_labels()
+            self._labels_read_at = word
         return self._show(prefix, forced)
 
     def _show(self, prefix: str, forced: bool) -> bool:
@@ -226,6 +232,14 @@ class ProgramCompleter(QObject):
         if tip and popup.isVisible():
             top = popup.visualRect(index).top()
             QToolTip.showText(popup.mapToGlobal(QPoint(popup.width(), top)), tip, popup)
+
+
+def _opens_by_itself(prefix: str) -> bool:
+    """Two letters start the word: `MO`, `PI`, `_h`. Not `G0`, `V1`, `J1`: a technician types those on
+    every line, where a popup would cost each line a few milliseconds and be in the way (Ctrl+Space
+    offers them)."""
+    head = prefix[:MIN_PREFIX]
+    return len(head) == MIN_PREFIX and all(c.isalpha() or c == "_" for c in head)
 
 
 def _item(word: str, help_text: str, kind: str) -> QStandardItem:

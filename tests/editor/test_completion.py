@@ -34,22 +34,45 @@ def _popup_words(editor: ProgramEditor) -> list[str]:
     return editor.completion.completions() if editor.completion.popup_visible else []
 
 
-def test_two_typed_letters_open_the_popup_with_instructions_and_keywords(qtbot) -> None:
+def test_two_typed_letters_open_the_popup_with_keywords(qtbot) -> None:
     editor = _editor(qtbot)
-    QTest.keyClicks(editor.view, "G")
+    QTest.keyClicks(editor.view, "G08 M")
     assert not editor.completion.popup_visible  # one letter: not yet
-    QTest.keyClicks(editor.view, "0")
+    QTest.keyClicks(editor.view, "U")
     qtbot.waitUntil(lambda: editor.completion.popup_visible, timeout=3000)
-    assert _popup_words(editor) == ["G00", "G01", "G06", "G07", "G08", "G09"]  # G02–G04: unsupported
-    QTest.keyClicks(editor.view, "8")
-    assert not editor.completion.popup_visible  # G08 is written out: nothing left to offer
-    QTest.keyClick(editor.view, Qt.Key.Key_Space)  # not a word character: the popup goes
-    assert not editor.completion.popup_visible
+    assert _popup_words(editor) == ["MUL", "MULF"]
+    QTest.keyClicks(editor.view, "LF")
+    assert not editor.completion.popup_visible  # MULF is written out: nothing left to offer
+    QTest.keyClick(editor.view, Qt.Key.Key_Space)
     QTest.keyClicks(editor.view, "ac")  # lower case finds them; Enter takes the first, not a new line
     qtbot.waitUntil(lambda: _popup_words(editor) == ["ACALL", "AC"], timeout=3000)
+    QTest.keyClicks(editor.view, "a")
+    assert _popup_words(editor) == ["ACALL"]
     QTest.keyClick(editor.completion.completer.popup(), Qt.Key.Key_Return)
     assert not editor.completion.popup_visible
-    assert editor.text().endswith("\nG08 ACALL")
+    assert editor.text().endswith("\nG08 MULF ACALL")
+    QTest.keyClick(editor.view, Qt.Key.Key_Space)
+    QTest.keyClicks(editor.view, "zz")
+    assert not editor.completion.popup_visible  # nothing starts so
+
+
+def test_instruction_codes_and_registers_on_ctrl_space(qtbot) -> None:
+    editor = _editor(qtbot)
+    QTest.keyClicks(editor.view, "G0")  # typed on every line: no popup by itself
+    assert not editor.completion.popup_visible
+    QTest.keyClick(editor.view, Qt.Key.Key_Space, Qt.KeyboardModifier.ControlModifier)
+    assert _popup_words(editor) == ["G00", "G01", "G06", "G07", "G08", "G09"]  # G02–G04: unsupported
+    QTest.keyClick(editor.view, Qt.Key.Key_Backspace)
+    codes = ["G00", "G01", "G06", "G07", "G08", "G09", "G20", "G21", "G22", "G23", "G30", "G40", "G41"]
+    assert _popup_words(editor) == [*codes, "GCM"]
+    QTest.keyClicks(editor.view, "2")
+    assert _popup_words(editor) == ["G20", "G21", "G22", "G23"]  # the popup follows the typing
+    QTest.keyClick(editor.completion.completer.popup(), Qt.Key.Key_Tab)
+    assert editor.text().endswith("\nG20")
+    QTest.keyClicks(editor.view, " X=V18")
+    QTest.keyClick(editor.view, Qt.Key.Key_Space, Qt.KeyboardModifier.ControlModifier)
+    assert _popup_words(editor) == ["V18", *(f"V{i}" for i in range(180, 190))]
+    assert editor.text().endswith("\nG20 X=V18")  # Ctrl+Space types nothing
 
 
 def test_labels_of_the_file_and_registers_are_offered(qtbot) -> None:
@@ -66,20 +89,15 @@ def test_labels_of_the_file_and_registers_are_offered(qtbot) -> None:
     qtbot.waitUntil(lambda: editor.completion.popup_visible, timeout=3000)
     assert _popup_words(editor) == ["PLACE"]
     QTest.keyClick(editor.completion.completer.popup(), Qt.Key.Key_Return)
-    editor.view.appendPlainText("G08 MOV ")
-    editor.view.moveCursor(QTextCursor.MoveOperation.End)
-    QTest.keyClicks(editor.view, "V18")
-    qtbot.waitUntil(lambda: editor.completion.popup_visible, timeout=3000)
-    assert _popup_words(editor) == ["V18", *(f"V{i}" for i in range(180, 190))]
+    assert editor.text().endswith("G08 ACALL PLACE")
 
 
-def test_ctrl_space_opens_the_popup_for_any_word(qtbot) -> None:
+def test_ctrl_space_opens_the_popup_for_a_word_of_one_letter(qtbot) -> None:
     editor = _editor(qtbot)
     editor.view.insertPlainText("G08 放")  # QTest types ASCII only
     assert not editor.completion.popup_visible
     QTest.keyClick(editor.view, Qt.Key.Key_Space, Qt.KeyboardModifier.ControlModifier)
     assert _popup_words(editor) == ["放下"]
-    assert editor.text().endswith("G08 放")  # Ctrl+Space types nothing
 
 
 def test_no_popup_for_numbers_and_for_a_word_already_complete(qtbot) -> None:
