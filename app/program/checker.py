@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator, Mapping
 
 from app.findings import Finding, Fix, Text, sort_findings
 from app.program import instructions as ins
 from app.program.codes import SEVERITY
-from app.program.header import body_length
+from app.program.header import HEADER_LINES, FileHeader, body_length
 from app.program.line_checks import LineFinding, line_findings, replace_text
 from app.program.motion_check import MotionCheck
 from app.program.parsed import ParsedLine, Program
@@ -44,7 +44,7 @@ def check(
         if known is None or known[0] is not line.instructions:
             known = seen[line.text] = (line.instructions, line_findings(line, encoding))
         for item in known[1]:
-            findings.append(_materialise(item, line.number))
+            findings.append(materialise(item, line.number))
 
     for line in program.lines:
         instructions = line.instructions
@@ -63,7 +63,8 @@ def check(
     return sort_findings(findings)
 
 
-def _materialise(item: LineFinding, number: int) -> Finding:
+def materialise(item: LineFinding, number: int) -> Finding:
+    """A line's finding placed on line `number`."""
     fix = None
     if item.repair is not None:
         r = item.repair
@@ -93,25 +94,34 @@ def _branches(instruction: ins.Instruction) -> Iterator[tuple[ins.LabelRef, bool
 
 
 def _flow_findings(program: Program) -> tuple[list[Finding], frozenset[str]]:
-    """P006, P007, P008 and P018, and the names of the labels something jumps to or calls."""
+    return flow_findings([(line.number, line.instructions) for line in program.lines], program.labels)
+
+
+def flow_findings(
+    lines: Iterable[tuple[int, tuple[ins.Instruction, ...]]], labels: Mapping[str, int]
+) -> tuple[list[Finding], frozenset[str]]:
+    """P006, P007, P008 and P018, and the names of the labels something jumps to or calls, from the
+    lines' numbers and instructions. `labels` maps each label to the line of its first definition; of
+    `lines` only those that branch, end, define a label or name an arc point count: the others may be
+    left out."""
     out: list[Finding] = []
     last_end = 0
     arc_points: set[ins.Motion] = set()
     refs: list[tuple[int, ins.LabelRef, bool]] = []
     joint = ins.JointMove
-    for line in program.lines:
-        for instruction in line.instructions:
+    for number, instructions in lines:
+        for instruction in instructions:
             kind = type(instruction)
             if kind is joint:
                 continue  # the commonest, and nothing to do here
             if kind in _BRANCHING:
-                refs += ((line.number, ref, calls) for ref, calls in _branches(instruction))
+                refs += ((number, ref, calls) for ref, calls in _branches(instruction))
             elif kind is ins.End:
-                last_end = line.number
+                last_end = number
             elif kind is ins.Label:
-                first = program.labels.get(instruction.name)  # type: ignore[union-attr]
-                if first is not None and first != line.number:
-                    out.append(_duplicate_label(instruction, line.number, first))  # type: ignore[arg-type]
+                first = labels.get(instruction.name)  # type: ignore[union-attr]
+                if first is not None and first != number:
+                    out.append(_duplicate_label(instruction, number, first))  # type: ignore[arg-type]
             elif kind is ins.ArcPoint:
                 arc_points.add(instruction.motion)  # type: ignore[union-attr]
             elif kind is ins.RunArc:
@@ -121,10 +131,10 @@ def _flow_findings(program: Program) -> tuple[list[Finding], frozenset[str]]:
                     if m not in arc_points
                 ]
                 if missing:
-                    out.append(_arc_without_points(instruction, line.number, missing))  # type: ignore[arg-type]
+                    out.append(_arc_without_points(instruction, number, missing))  # type: ignore[arg-type]
                 arc_points = set()
     for number, ref, calls in refs:
-        defined = program.labels.get(ref.name)
+        defined = labels.get(ref.name)
         if defined is None:
             out.append(
                 Finding(
@@ -182,13 +192,17 @@ def _arc_without_points(arc: ins.RunArc, number: int, missing: list[str]) -> Fin
 
 
 def _header_findings(program: Program, encoding: str) -> list[Finding]:
-    header = program.header
+    return header_findings(program.header, program.body, encoding)
+
+
+def header_findings(header: FileHeader | None, body: str, encoding: str) -> list[Finding]:
+    """P023: the length a header states against the body's."""
     if header is None:
         return []
-    real = body_length(program.body, encoding)
+    real = body_length(body, encoding)
     if real == header.stated_length:
         return []
-    line = program.first_line - 1
+    line = HEADER_LINES
     text = str(real)
     return [
         Finding(

@@ -29,6 +29,10 @@ _CONSTANTS = frozenset({ins.Number, ins.Immediate})  # what ins.constant reads
 _FAR_MM = 1e5  # no arm of this kind reaches 100 m: such a target needs no inverse kinematics
 
 
+# The joint angles known (None: unknown) and the kinematics still in use (None after an H0 setting).
+MotionState = tuple[tuple[float | None, ...], Kinematics | None]
+
+
 def _deg(value: float) -> str:
     text = f"{value:.3f}".rstrip("0").rstrip(".")
     return "0" if text == "-0" else text
@@ -49,6 +53,7 @@ class MotionCheck:
         params: RobotParameters | None,
         kinematics: Kinematics | None,
         referenced_labels: Collection[str],
+        reachable: dict[tuple[float, ...], bool] | None = None,
     ) -> None:
         self._limits = params.limits if params is not None else None
         # the tolerance of JointLimit.contains, unrolled: this runs for every joint target
@@ -58,7 +63,8 @@ class MotionCheck:
         self._joints: list[float | None] = list(self._power_on) if params is not None else [None] * JOINTS
         self._kinematics = kinematics
         self._referenced = referenced_labels
-        self._reachable: dict[tuple[float, ...], bool] = {}
+        # Whether a pose is reached, by pose: a caller checking the same text again may lend its own.
+        self._reachable: dict[tuple[float, ...], bool] = {} if reachable is None else reachable
         # Lines of the same text share their nodes: a Cartesian move's pose is worked out once per node.
         self._poses: dict[int, tuple[float, ...] | None] = {}
 
@@ -78,6 +84,14 @@ class MotionCheck:
             self._kinematics = None  # the base height changed: the model in hand no longer fits
         elif kind is ins.Label and instruction.name in self._referenced:  # type: ignore[union-attr]
             self._forget()
+
+    def state(self) -> MotionState:
+        """What the check knows before the next instruction: resume from it to check a program's tail."""
+        return tuple(self._joints), self._kinematics
+
+    def resume(self, state: MotionState) -> None:
+        self._joints = list(state[0])
+        self._kinematics = state[1]
 
     def _forget(self) -> None:
         self._joints = [None] * JOINTS

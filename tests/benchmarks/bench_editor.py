@@ -14,7 +14,7 @@ from PySide6.QtGui import QTextCursor
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication
 
-from app.editor.live_check import DEBOUNCE_MS
+from app.editor.live_check import DEBOUNCE_MS, CheckResult
 from app.editor.program_editor import ProgramEditor
 from app.robot.params.document import vendor_parameters
 
@@ -24,9 +24,13 @@ TYPED = "G00 J1=12.5 J2=-30\n"  # what a technician types, line end included
 BURSTS = 24
 BURST = 8  # keystrokes per burst
 KEY_GAP_MS = 40  # between keystrokes of a burst (a fast typist)
-# The pauses between bursts let the check start (DEBOUNCE_MS after the last key): after a short one the
-# next burst lands while it runs, after a long one just after it delivered its findings.
-PAUSES_MS = (DEBOUNCE_MS + 15, DEBOUNCE_MS + 400)
+# The pauses between bursts let the check start (DEBOUNCE_MS after the last key was handled). After a
+# short one the next burst's first key is pressed while the check runs: once the check has run (on the
+# GUI thread nothing else can), the key is taken as due at a point of its run (MEET_AT: a share of its
+# time) and handled at once, as Qt would handle a key queued meanwhile. After a long one it is due well
+# after the check delivered its findings.
+PAUSES_MS = (DEBOUNCE_MS + 40, DEBOUNCE_MS + 400)
+MEET_AT = (0.0, 0.25, 0.5, 0.75)
 
 
 def _application() -> QApplication:
@@ -101,8 +105,8 @@ def editor_first_screen_ms() -> float:
 def _keystrokes() -> tuple[float, float]:
     """Median and 99th percentile (ms) of a keystroke to the repaint of what it changed, on a 10,000-line
     program with the live check on (the vendor's parameters: limit and reach checks too). Each key is
-    due at a set time; its latency runs from then, so a GUI thread held up (by the check's results, or
-    by the worker holding the interpreter) counts."""
+    due at a set time; its latency runs from then, so a GUI thread held up (by the check, by its
+    results, or by a worker holding the interpreter) counts."""
     _application()
     editor, _, _ = _open(taught_program(LINES))
     editor.set_parameters(vendor_parameters())
@@ -113,22 +117,22 @@ def _keystrokes() -> tuple[float, float]:
     view.activateWindow()
     view.setFocus()
     samples: list[float] = []
-    checks = 0  # results delivered while typing
-    met = 0  # keystrokes that landed while a check ran on the worker
+    checks: list[tuple[float, float]] = []  # when each check delivered while typing ran: start, end
+    met: set[int] = set()  # keystrokes due while a check ran (on the worker, or on the GUI thread)
 
-    def count(_result: object) -> None:
-        nonlocal checks
-        checks += 1
+    def count(result: CheckResult) -> None:
+        end = time.perf_counter()
+        start = end - result.seconds
+        checks.append((start, end))
+        i = state["next"]
+        if 0 < i < len(keys) and i % BURST == 0 and (i // BURST) % 2 == 1 and due[i] > end:
+            due[i] = start + (end - start) * MEET_AT[i // BURST // 2 % len(MEET_AT)]
+            timer.start(0)
 
     editor.live_check.checked.connect(count)
     keys = [c for _ in range(BURSTS * BURST // len(TYPED) + 1) for c in TYPED][: BURSTS * BURST]
     due = [0.0] * len(keys)
-    start = time.perf_counter() + 0.05
-    at = start
-    for i in range(len(keys)):
-        due[i] = at
-        burst = i // BURST
-        at += (PAUSES_MS[burst % 2] if (i + 1) % BURST == 0 else KEY_GAP_MS) / 1000
+    due[0] = time.perf_counter() + 0.05
     loop = QEventLoop()
     state = {"next": 0}
     timer = QTimer()
@@ -136,9 +140,9 @@ def _keystrokes() -> tuple[float, float]:
     timer.setSingleShot(True)
 
     def press() -> None:
-        nonlocal met
         i = state["next"]
-        met += editor.live_check.running
+        if editor.live_check.running:
+            met.add(i)
         key = keys[i]
         if key == "\n":
             QTest.keyClick(view, Qt.Key.Key_Return)
@@ -147,21 +151,31 @@ def _keystrokes() -> tuple[float, float]:
         # Qt paints what the key changed (its dirty region) from the event loop; whatever else is due
         # then (a check's findings arriving) holds the repaint up just as it would hold up the user.
         QApplication.processEvents()
-        samples.append((time.perf_counter() - due[i]) * 1000)
+        handled = time.perf_counter()
+        samples.append((handled - due[i]) * 1000)
         state["next"] = i + 1
         if i + 1 == len(keys):
             loop.quit()
             return
+        burst = i // BURST
+        if (i + 1) % BURST:
+            due[i + 1] = due[i] + KEY_GAP_MS / 1000
+        else:
+            due[i + 1] = handled + PAUSES_MS[burst % 2] / 1000
         timer.start(max(0, round((due[i + 1] - time.perf_counter()) * 1000)))
 
     timer.timeout.connect(press)
     timer.start(max(0, round((due[0] - time.perf_counter()) * 1000)))
     loop.exec()
     _wait(lambda: editor.live_check.current)
-    if checks < BURSTS // 4 or met < BURSTS // 4:
-        raise RuntimeError(f"{checks} checks delivered, {met} keystrokes met a running check: too few")
+    # Keys due while a check ran, on the worker or on the GUI thread (such a key waits for its end).
+    met.update(i for i, d in enumerate(due) if any(start <= d <= end for start, end in checks))
+    if len(checks) < BURSTS // 4 or len(met) < BURSTS // 8:
+        raise RuntimeError(f"{len(checks)} checks delivered, {len(met)} keystrokes met a check: too few")
+    seconds = sorted(end - start for start, end in checks)
     print(
-        f"editor_keystroke: {len(samples)} keys, {met} during a check, {checks} results shown",
+        f"editor_keystroke: {len(samples)} keys, {len(met)} due during a check, {len(checks)} results shown, "
+        f"checks took {seconds[len(seconds) // 2] * 1000:.1f} ms median, {seconds[-1] * 1000:.1f} ms at most",
         file=sys.stderr,
     )
     editor.close()

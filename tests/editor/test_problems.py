@@ -119,9 +119,27 @@ def test_the_parameters_in_use_feed_the_limit_check(qtbot) -> None:
     qtbot.waitUntil(lambda: _rows(panel) == [], timeout=5000)
 
 
-def test_typing_checks_once_after_the_pause_off_the_gui_thread(qtbot) -> None:
-    editor, panel = _editor(qtbot, "G00 J1=10\n", debounce_ms=DEBOUNCE_MS)
+def test_a_new_text_is_checked_on_the_worker_and_typing_once_after_the_pause_on_the_gui_thread(qtbot) -> None:
+    # The first check reads the text whole, off the GUI thread; a small edit after it is checked again
+    # line by line on the GUI thread, which a check on the worker would hold up all the same (the GIL).
     threads: list[str] = []
+    editor = ProgramEditor(debounce_ms=DEBOUNCE_MS)
+    qtbot.addWidget(editor)
+    first_run = editor.live_check._checker.run
+
+    def first(*args: object):
+        threads.append(threading.current_thread().name)
+        return first_run(*args)
+
+    editor.live_check._checker.run = first  # type: ignore[method-assign]
+    editor.set_text("G00 J1=10\n")
+    qtbot.waitUntil(lambda: editor.live_check.current, timeout=5000)
+    assert len(threads) == 1 and threads[0].startswith("live-check")
+    editor.live_check._checker.run = first_run  # type: ignore[method-assign]
+    panel = ProblemsPanel()
+    qtbot.addWidget(panel)
+    panel.set_editor(editor)
+    threads.clear()
     editor.live_check.checked.connect(lambda _result: threads.append("checked"))
     real_run = editor.live_check._checker.run
 
@@ -135,8 +153,7 @@ def test_typing_checks_once_after_the_pause_off_the_gui_thread(qtbot) -> None:
     assert editor.live_check.pending and not editor.live_check.current
     assert threads == []  # nothing checked while typing
     qtbot.waitUntil(lambda: editor.live_check.current, timeout=5000)
-    assert len(threads) == 2 and threads[1] == "checked"
-    assert threads[0].startswith("live-check") and threads[0] != threading.main_thread().name
+    assert threads == [threading.main_thread().name, "checked"]
     assert _rows(panel) == [("P006", 2)]
 
 
@@ -147,12 +164,13 @@ def test_a_result_overtaken_by_an_edit_is_dropped(qtbot) -> None:
     live: LiveCheck = editor.live_check
     cursor = QTextCursor(editor.view.document())
     cursor.movePosition(QTextCursor.MoveOperation.End)
-    cursor.insertText("G08 AJMP A\n")
+    cursor.insertText("G08 AJMP A\n" + "// a long edit, checked on the worker\n" * 120)
     live.check_now()  # under way on the worker when the next edit lands
+    assert live.running
     cursor.insertText("G08 AJMP B\n")
     qtbot.waitUntil(lambda: live.current, timeout=5000)
     assert shown == [2]  # the findings of the first edit alone were never shown
-    assert _rows(panel) == [("P006", 2), ("P006", 3)]
+    assert _rows(panel) == [("P006", 2), ("P006", 123)]
 
 
 def test_the_panel_follows_the_editor_it_is_given(qtbot) -> None:
