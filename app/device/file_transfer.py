@@ -45,15 +45,6 @@ SINGLE_READ = ReadTimings(conventions.FILE_TIMEOUT_S, _READ_QUIET_S)
 BATCH_READ = ReadTimings(conventions.READ_EMPTY_QUIET_S, conventions.READ_END_QUIET_S)
 
 
-class VerificationFailed(JobFailed):
-    """The read-back differs from what was sent; both are kept, for a diff."""
-
-    def __init__(self, message: Text, sent: bytes, received: bytes) -> None:
-        super().__init__(message)
-        self.sent = sent
-        self.received = received
-
-
 @dataclass(frozen=True, slots=True)
 class UploadResult:
     slot: Slot

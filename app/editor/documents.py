@@ -173,6 +173,9 @@ class DocumentTabs(QTabWidget):
         self._recent = recent
         self._documents: list[ProgramDocument] = []
         self._parameters: RobotParameters | None = None
+        # Whether Esc may close a find bar rather than reach the emergency stop (the window says: only while
+        # no controller is connected). Given to every editor made from then on.
+        self.find_closes_on_escape: Callable[[], bool] | None = None
         self._untitled = 0
         self.drops = FileDrops(self)
         self.drops.watch(self)
@@ -228,6 +231,7 @@ class DocumentTabs(QTabWidget):
     def _add(self, file: ProgramFile, text: str, path: Path | None, title: str) -> ProgramDocument:
         editor = ProgramEditor(self)
         editor.set_parameters(self._parameters)
+        editor.find_bar.close_on_escape = self.find_closes_on_escape
         editor.set_text(text)
         editor.view.document().setModified(False)
         self.drops.watch(editor.view.viewport())

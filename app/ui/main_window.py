@@ -69,6 +69,7 @@ class MainWindow(QMainWindow):
         recent = RecentFiles(lambda: context.settings.get(keys.RECENT_FILES),
                              lambda paths: context.settings.set(keys.RECENT_FILES, paths))  # fmt: skip
         self.documents = DocumentTabs(recent, central)
+        self.documents.find_closes_on_escape = lambda: not context.session.state.is_open
         self.documents.set_parameters(context.robot.parameters)
         self.documents.new_document()
         self.documents.drops.watch(self)  # files dropped anywhere on the window open
@@ -229,7 +230,10 @@ class MainWindow(QMainWindow):
         controller.addSeparator()
         controller.addAction(self._action(self.tr("&Pause"), self.device_panel.pause.click, "F7"))
         controller.addAction(self._action(self.tr("C&ontinue"), self.device_panel.resume.click, "F8"))
-        controller.addAction(self._action(self.tr("&Try on simulator…"), self.try_on_simulator))
+        self.try_action = self._action(self.tr("&Try on simulator…"), self.try_on_simulator)
+        controller.addAction(self.try_action)
+        self.run_toolbar.add_action(self.slot_actions.upload_action, self.tr("Upload…"))
+        self.run_toolbar.add_action(self.try_action, self.tr("Try on simulator"))
 
         slots_menu = bar.addMenu(self.tr("&Slots"))
         slots_menu.addActions(self.slot_actions.actions)

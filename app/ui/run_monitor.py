@@ -11,12 +11,14 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from PySide6.QtCore import QEvent, QObject, Signal, Slot
-from PySide6.QtWidgets import QAbstractButton, QHBoxLayout, QLabel, QToolButton, QWidget
+from PySide6.QtGui import QAction
+from PySide6.QtWidgets import QAbstractButton, QHBoxLayout, QToolBar, QToolButton, QWidget
 
 from app.device.messages import EchoLine, Message, Mode, TeachPosition, Unknown
 from app.editor.program_editor import ProgramEditor
 from app.editor.run_follower import RunFollower
 from app.ui.session_bridge import SessionBridge
+from app.widgets.elided_label import ElidedLabel
 
 # Echoes arrive in these modes. The mode is learned by polling, so the first echoes of a run come while
 # the session still knows idle: only modes that never echo program lines (debug's teach output looks
@@ -149,16 +151,37 @@ class RunToolbar(QWidget):
         self.pause = _MirrorButton(pause, self.tr("Pause (F7)"), self)
         self.resume = _MirrorButton(resume, self.tr("Continue (F8)"), self)
         self.stop = _MirrorButton(stop, self.tr("Stop"), self)
-        self.line = QLabel(self)
+        self.line = ElidedLabel(parent=self)
         self.line.setObjectName("run_line")
+        # A tool bar folds the buttons that do not fit into its » menu: the row never widens the workspace,
+        # which on a laptop would squeeze the docks beside it.
+        self.buttons = QToolBar(self)
+        self.buttons.setObjectName("run_buttons")
+        for button in (self.pause, self.resume, self.stop):
+            self.buttons.addWidget(button)
         layout = QHBoxLayout(self)
         layout.setContentsMargins(2, 0, 2, 0)
-        for button in (self.pause, self.resume, self.stop):
-            layout.addWidget(button)
+        layout.addWidget(self.buttons, 1)
         layout.addWidget(self.line, 1)
         self._monitor = monitor
         monitor.line_followed.connect(self._show_line)
         self._show_line(None)
+
+    def add_action(self, action: QAction, text: str) -> QToolButton:
+        """A button for a window action (upload, try on simulator) at the row's end, at hand in the editor;
+        `text` short: the row must not widen the workspace on a laptop (the action's tooltip says more)."""
+        button = QToolButton(self)
+        button.setText(text)
+        button.clicked.connect(action.trigger)
+
+        def sync() -> None:
+            button.setEnabled(action.isEnabled())
+            button.setToolTip(action.toolTip())
+
+        action.changed.connect(sync)  # same thread, both owned by the window: a plain callable is safe here
+        sync()
+        self.buttons.addWidget(button)
+        return button
 
     @Slot(object)
     def _show_line(self, line: int | None) -> None:

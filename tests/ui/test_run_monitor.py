@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 from motion_fixtures import MotionStudio, open_studio
-from PySide6.QtWidgets import QLabel
+from PySide6.QtWidgets import QLabel, QToolButton
 
 from app.device.file_transfer import upload
 from app.device.messages import Mode
@@ -165,3 +165,19 @@ def test_the_main_window_follows_the_run_in_the_current_tab_and_offers_the_trial
         window.trial.findChild(QLabel, "simulator_notice").text()
         == "Simulator — no real controller is touched"
     )
+
+
+def test_upload_and_try_on_simulator_are_at_hand_above_the_editor(qtbot, window, tmp_path) -> None:
+    from studio_fixtures import connect_sim
+
+    buttons = {button.text(): button for button in window.run_toolbar.buttons.findChildren(QToolButton)}
+    upload_button, try_button = buttons["Upload…"], buttons["Try on simulator"]
+    assert not upload_button.isEnabled()  # as the Slots menu's action: not connected
+    assert try_button.isEnabled()  # the trial needs no controller
+    connect_sim(qtbot, window, tmp_path)
+    qtbot.waitUntil(upload_button.isEnabled, timeout=5000)
+    window.documents.current_editor().set_text("G00 J1=10\n")
+    upload_button.click()
+    dialog = window.slot_actions.upload_dialog
+    assert dialog is not None and dialog.isVisible()
+    dialog.close()
