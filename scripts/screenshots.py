@@ -30,13 +30,19 @@ def settle(app: QApplication, seconds: float) -> None:
         time.sleep(0.01)
 
 
+def close(window) -> None:
+    for document in window.documents.documents():
+        document.set_unsaved(False)  # the taught lines: no question about saving them
+    window.close()
+
+
 def shoot(lang: str, name: str) -> None:
     app = create_application(sys.argv)
     translator = install_translator(app, lang)
     with tempfile.TemporaryDirectory() as home:
         settings = Settings(QSettings(str(Path(home) / "settings.ini"), QSettings.Format.IniFormat))
         context = build_context(settings)
-        window = build_window(context)
+        window = build_window(context, None, Path(home) / "autosave")
         window.resize(1400, 900)
         window.show()
         sim = window.connect_bar.offered()[0]
@@ -50,7 +56,7 @@ def shoot(lang: str, name: str) -> None:
         settle(app, 1.5)
         OUT.mkdir(parents=True, exist_ok=True)
         window.grab().save(str(OUT / name))
-        window.close()
+        close(window)
         context.session.close()
     if translator is not None:
         app.removeTranslator(translator)
@@ -69,7 +75,7 @@ def shoot_parameter_choice(name: str) -> None:
         (Path(home) / "slots" / "INI.slot").write_bytes(b"Parameter.ini\n" + doc.body_bytes())
         settings = Settings(QSettings(str(Path(home) / "settings.ini"), QSettings.Format.IniFormat))
         context = build_context(settings)
-        window = build_window(context)
+        window = build_window(context, None, Path(home) / "autosave")
         window.resize(1366, 768)
         window.show()
         window.connection.connect_port(PortInfo(f"sim://?state={home}", "Simulated controller"), "gbk")
@@ -78,7 +84,7 @@ def shoot_parameter_choice(name: str) -> None:
             settle(app, 0.1)
         settle(app, 0.5)
         app.primaryScreen().grabWindow(0).save(str(OUT / name))
-        window.close()
+        close(window)
         context.session.close()
     print(OUT / name)
 
@@ -90,7 +96,7 @@ def shoot_laptop(name: str) -> None:
     with tempfile.TemporaryDirectory() as home:
         settings = Settings(QSettings(str(Path(home) / "settings.ini"), QSettings.Format.IniFormat))
         context = build_context(settings)
-        window = build_window(context)
+        window = build_window(context, None, Path(home) / "autosave")
         window.move(0, 0)
         window.resize(1366, 697)
         window.show()
@@ -105,7 +111,38 @@ def shoot_laptop(name: str) -> None:
         app.primaryScreen().grabWindow(0, frame.x(), frame.y(), frame.width(), frame.height()).save(
             str(OUT / name)
         )
-        window.close()
+        close(window)
+        context.session.close()
+    print(OUT / name)
+
+
+def shoot_editor(name: str) -> None:
+    """The Program layout at 1366x768 (run under `-screen 0 1366x768x24`): the vendor's loop example in an
+    editor tab, coloured, its full-width colons underlined and listed in Problems."""
+    from app.ui.layouts import Layout
+
+    app = create_application(sys.argv)
+    example = Path(__file__).resolve().parents[1] / "tests" / "program" / "data" / "vendor_c_loop_4.txt"
+    with tempfile.TemporaryDirectory() as home:
+        settings = Settings(QSettings(str(Path(home) / "settings.ini"), QSettings.Format.IniFormat))
+        context = build_context(settings)
+        window = build_window(context, None, Path(home) / "autosave")
+        window.move(0, 0)
+        window.resize(1366, 697)
+        window.show()
+        window.layouts.switch_to(Layout.PROGRAM)
+        window.documents.open_file(example)
+        window.connection.connect_port(PortInfo(f"sim://?state={home}", "Simulated controller"), "gbk")
+        settle(app, 2.0)
+        window.docks["problems_dock"].raise_()
+        editor = window.documents.current_editor()
+        editor.view.go_to_line(4)
+        settle(app, 1.0)
+        frame = window.frameGeometry()
+        app.primaryScreen().grabWindow(0, frame.x(), frame.y(), frame.width(), frame.height()).save(
+            str(OUT / name)
+        )
+        close(window)
         context.session.close()
     print(OUT / name)
 
@@ -113,6 +150,7 @@ def shoot_laptop(name: str) -> None:
 if __name__ == "__main__":
     if sys.argv[1:] == ["laptop"]:
         shoot_laptop("main-window-1366x768.png")
+        shoot_editor("editor-1366x768.png")
         sys.exit(0)
     shoot_parameter_choice("parameter-choice.png")
     shoot("en", "main-window.png")

@@ -286,7 +286,10 @@ class DocumentTabs(QTabWidget):
             reason = error.message.pick(QLocale().name()) if isinstance(error, ProgramFileError) else error
             self._show_error(self.tr("Cannot open {path}: {reason}").format(path=path, reason=reason))
             return None
+        blank = self.current_document()
         document = self._add(file, file.text, path, path.name)
+        if blank is not None and blank.path is None and not blank.unsaved and not blank.editor.text():
+            self._remove(blank)  # the empty Untitled tab the window starts with makes way, as in any editor
         self._remember_recent(path)
         return document
 

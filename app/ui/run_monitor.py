@@ -161,8 +161,8 @@ class RunToolbar(QWidget):
             self.buttons.addWidget(button)
         layout = QHBoxLayout(self)
         layout.setContentsMargins(2, 0, 2, 0)
-        layout.addWidget(self.buttons, 1)
-        layout.addWidget(self.line, 1)
+        layout.addWidget(self.buttons, 1)  # the buttons first; the line's text takes what is left
+        layout.addWidget(self.line)
         self._monitor = monitor
         monitor.line_followed.connect(self._show_line)
         self._show_line(None)

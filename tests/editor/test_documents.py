@@ -208,3 +208,16 @@ def test_parameters_reach_every_editor_new_ones_too(tabs) -> None:
     second = tabs.new_document()
     # LiveCheck keeps them to itself; its own tests show what they do to the findings.
     assert first.editor.live_check._params is params and second.editor.live_check._params is params
+
+
+def test_opening_a_file_replaces_the_blank_untitled_tab_but_never_one_with_text(tabs, tmp_path) -> None:
+    first, second = tmp_path / "a.txt", tmp_path / "b.txt"
+    first.write_bytes(b"G00 J1=10\r\n")
+    second.write_bytes(b"G00 J1=20\r\n")
+    tabs.new_document()
+    assert tabs.open_file(first) is not None
+    assert [d.title for d in tabs.documents()] == ["a.txt"]  # the blank Untitled made way
+    tabs.new_document()
+    _type(tabs, "G00 J2=5")
+    tabs.open_file(second)
+    assert len(tabs.documents()) == 3 and tabs.documents()[1].editor.text() == "G00 J2=5"
