@@ -5,11 +5,11 @@ from __future__ import annotations
 import time
 from types import MappingProxyType
 
-from PySide6.QtCore import QTimer, Slot
-from PySide6.QtGui import QColor, QFont, QSyntaxHighlighter, QTextCharFormat, QTextDocument
+from PySide6.QtCore import QTimer, Signal, Slot
+from PySide6.QtGui import QColor, QFont, QSyntaxHighlighter, QTextCharFormat, QTextDocument, QTextLayout
 
 from app.editor.columns import utf16_positions
-from app.program.lexer import lex_line
+from app.editor.spans import styled_spans
 from app.program.tokens import TokenKind
 
 # colour, bold, italic, one distinct style per kind; kinds not named here keep the plain format.
@@ -33,6 +33,7 @@ _STYLE = MappingProxyType(
     }
 )
 FIRST_SCREEN_LINES = 150  # more than a tall window shows
+CACHE_LINES = 20_000  # texts whose formats are kept (cleared when full): a block coloured again is cheap
 PASS_SLICE_S = 0.020  # the pass's share of the event loop per turn: a key waits at most this long for it
 # Full-width slips are invisible to the eye in most fonts: a red background makes them stand out.
 _FULLWIDTH_BACKGROUND = "#d32f2f"
@@ -57,15 +58,21 @@ class ProgramHighlighter(QSyntaxHighlighter):
     """Colours each block (line) by its tokens; it keeps no state between lines, as the lexer needs none.
 
     After `highlight_progressively`, a new text is coloured from the top in slices of the event loop: the
-    first screen at once, the rest without holding up the window (lexing costs tens of µs a line)."""
+    first screen at once, the rest without holding up the window (a line costs about 10 µs).
+
+    The format runs of each text are kept (a few thousand lines' worth), so a block coloured again (an
+    undo, a replace in many lines) costs only its setFormat calls."""
+
+    finished = Signal()  # the progressive pass coloured its last line
 
     def __init__(self, document: QTextDocument) -> None:
         self._formats = token_formats()  # before the base class, which may highlight at once
         self._limit: int | None = None  # blocks from this number on wait for the progressive pass
-        self._slice_end = 0  # the first block after the slice being coloured
         self._slice_lines = 200
-        self._generation = 0
-        self._in_slice = False  # an edit's block, coloured meanwhile, must not run on into the slice
+        self._runs: dict[str, tuple[tuple[int, int, str], ...]] = {}  # by text: start, length, kind's value
+        self._ranges: dict[tuple[int, int, str], QTextLayout.FormatRange] = {}  # made once for all lines
+        self._words: dict[str, TokenKind] = {}  # the kind of each word seen
+        self._by_value = {kind._value_: fmt for kind, fmt in self._formats.items()}
         super().__init__(document)
         self._pass = QTimer(self)
         self._pass.setInterval(0)
@@ -83,7 +90,6 @@ class ProgramHighlighter(QSyntaxHighlighter):
         """Call before setting a new text: its first `first_screen` lines are coloured with it, the rest
         by the pass that follows."""
         self._limit = first_screen
-        self._slice_end = 0
         self._pass.start()
 
     @Slot()
@@ -96,37 +102,62 @@ class ProgramHighlighter(QSyntaxHighlighter):
         if not block.isValid():
             self._limit = None
             self._pass.stop()
+            self.finished.emit()
             return
-        # One rehighlightBlock colours a whole slice: a block whose state changes makes Qt colour the next
-        # one too, so each block of the slice but its last takes a new state (its pass number).
-        self._slice_end = block.blockNumber() + self._slice_lines
-        self._limit = self._slice_end
-        self._generation += 1
+        # The slice's formats are set on the blocks' layouts directly and the slice marked for layout
+        # once: through rehighlightBlock, Qt lays out each block anew as it is coloured (~30 µs a line),
+        # while a change of many blocks only drops their layouts, remade when they are shown.
         started = time.perf_counter()
-        self._in_slice = True
-        try:
-            self.rehighlightBlock(block)
-        finally:
-            self._in_slice = False
+        first = block.position()
+        ranges_of = self._format_ranges
+        last = block
+        count = 0
+        while block.isValid() and count < self._slice_lines:
+            block.layout().setFormats(ranges_of(block.text()))
+            last = block
+            block = block.next()
+            count += 1
+        self._limit = self._limit + count if block.isValid() else None
+        document.markContentsDirty(first, last.position() + last.length() - first)
+        if self._limit is None:
+            self._pass.stop()
+            self.finished.emit()
         spent = time.perf_counter() - started
-        # The next slice sized to take about PASS_SLICE_S, as fast as this machine lexes.
+        # The next slice sized to take about PASS_SLICE_S, as fast as this machine colours.
         self._slice_lines = max(20, min(5000, round(self._slice_lines * PASS_SLICE_S / max(spent, 1e-4))))
 
     def highlightBlock(self, text: str) -> None:
-        number = self.currentBlock().blockNumber()
-        if self._limit is not None:
-            if number >= self._limit:
-                return  # the progressive pass colours it in its turn
-            if self._in_slice and number < self._slice_end - 1:
-                self.setCurrentBlockState(self._generation)
-        formats = self._formats
+        if self._limit is not None and self.currentBlock().blockNumber() >= self._limit:
+            return  # the progressive pass colours it in its turn
+        runs = self._runs.get(text)
+        if runs is None:
+            runs = self._format_runs(text)
+        set_format = self.setFormat
+        formats = self._by_value
+        for start, length, kind in runs:
+            set_format(start, length, formats[kind])
+
+    def _format_ranges(self, text: str) -> list[QTextLayout.FormatRange]:
+        ranges = self._ranges
+        out = []
+        for run in self._runs.get(text) or self._format_runs(text):
+            r = ranges.get(run)
+            if r is None:
+                r = ranges[run] = QTextLayout.FormatRange()
+                r.start, r.length, r.format = run[0], run[1], self._by_value[run[2]]
+            out.append(r)
+        return out
+
+    def _format_runs(self, text: str) -> tuple[tuple[int, int, str], ...]:
+        """The styled tokens of a text: start and length in Qt's UTF-16 units, and the kind's value (a
+        TokenKind's hash is Python code, its value's is not)."""
         positions = utf16_positions(text)
-        for token in lex_line(text):
-            fmt = formats.get(token.kind)
-            if fmt is None:
-                continue
-            if positions is None:
-                self.setFormat(token.start, token.end - token.start, fmt)
-            else:
-                start = positions[token.start]
-                self.setFormat(start, positions[token.end] - start, fmt)
+        spans = styled_spans(text, self._words)
+        if positions is None:
+            runs = tuple([(start, end - start, kind._value_) for start, end, kind in spans])
+        else:
+            runs = tuple([(positions[s], positions[e] - positions[s], kind._value_) for s, e, kind in spans])
+        if len(self._runs) >= CACHE_LINES:
+            self._runs.clear()
+        self._runs[text] = runs
+        return runs

@@ -92,6 +92,7 @@ class LiveCheck(QObject):
         self._edited_chars = 0  # since the last check started
         self._result: CheckResult | None = None
         self._again = False
+        self._held = False  # checks wait for `release` (and then the latest edit is checked)
         self._checker = _Checker()
         self._call = BackgroundCall("live-check", self)
         self._call.finished.connect(self._on_finished)
@@ -118,8 +119,8 @@ class LiveCheck(QObject):
 
     @property
     def pending(self) -> bool:
-        """A check waits for the pause after typing, or runs."""
-        return self._timer.isActive() or self._call.busy
+        """A check waits for the pause after typing (or for `release`), or runs."""
+        return self._timer.isActive() or self._call.busy or (self._held and not self.current)
 
     def set_parameters(self, params: RobotParameters | None) -> None:
         """The parameters in use for the limit (P010) and reach (P017) checks; the text is checked again."""
@@ -133,6 +134,18 @@ class LiveCheck(QObject):
         self._edition += 1
         self.check_now()
 
+    def hold(self) -> None:
+        """Checks wait until `release`: a first check of a long text holds the interpreter on the worker
+        for a few hundred ms, which would slow the highlighter's progressive pass (GUI thread) as much."""
+        self._held = True
+
+    @Slot()
+    def release(self) -> None:
+        if self._held:
+            self._held = False
+            if not self.current and not self._timer.isActive():
+                self.check_now()
+
     @Slot(int, int, int)
     def _on_change(self, _position: int, removed: int, added: int) -> None:
         if removed or added:  # a change of layout alone (the highlighter's) is no edit
@@ -144,6 +157,8 @@ class LiveCheck(QObject):
     def check_now(self) -> None:
         """Check at once (or as soon as the running check ends), without waiting for the pause."""
         self._timer.stop()
+        if self._held:
+            return  # `release` checks
         if self._call.busy:
             self._again = True
             return

@@ -33,6 +33,7 @@ class ProgramEditor(QWidget):
         self.highlighter = ProgramHighlighter(self.view.document())
         self.live_check = LiveCheck(self.view.document(), self, debounce_ms)
         self.live_check.checked.connect(self._on_checked)
+        self.highlighter.finished.connect(self.live_check.release)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(self.view)
@@ -52,6 +53,7 @@ class ProgramEditor(QWidget):
         progressively: slower in all (each slice costs a turn of the event loop) but never a frozen window."""
         if text.count("\n") >= PROGRESSIVE_FROM_LINES:
             self.highlighter.highlight_progressively()
+            self.live_check.hold()  # the first check after the colouring: both need the interpreter
         self.view.setPlainText(text)
 
     def text(self) -> str:

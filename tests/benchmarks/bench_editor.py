@@ -83,6 +83,8 @@ def _opens() -> tuple[float, float]:
         editor, first_ms, total_ms = _open(text)
         firsts.append(first_ms)
         totals.append(total_ms)
+        # Its first check (on the worker, once the colouring is done) would run into the next opening.
+        _wait(lambda shown=editor: shown.live_check.current)
         editor.close()
         editor.deleteLater()
         QApplication.processEvents()
