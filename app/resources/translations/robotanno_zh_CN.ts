@@ -2,6 +2,60 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN" sourcelanguage="en">
 <context>
+    <name>Autosave</name>
+    <message>
+        <source>Autosave failed ({error}): save your programs yourself.</source>
+        <translation>自动保存失败（{error}）：请手动保存程序。</translation>
+    </message>
+</context>
+<context>
+    <name>BackupDialog</name>
+    <message>
+        <source>Back up the controller</source>
+        <translation>备份控制器</translation>
+    </message>
+    <message>
+        <source>Reads the parameter file, oq and T_0 … T_120 (about half a minute).</source>
+        <translation>读取参数文件、oq 以及 T_0 … T_120（约半分钟）。</translation>
+    </message>
+    <message>
+        <source>&amp;Back up</source>
+        <translation>备份(&amp;B)</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>取消(&amp;C)</translation>
+    </message>
+    <message>
+        <source>C&amp;lose</source>
+        <translation>关闭(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Folder for backups</source>
+        <translation>备份文件夹</translation>
+    </message>
+    <message>
+        <source>Not connected: connect to a controller first.</source>
+        <translation>未连接：请先连接控制器。</translation>
+    </message>
+    <message>
+        <source>Reading the controller…</source>
+        <translation>正在读取控制器…</translation>
+    </message>
+    <message>
+        <source>Reading slot {done} of {total}…</source>
+        <translation>正在读取第 {done} 个文件槽，共 {total} 个…</translation>
+    </message>
+    <message>
+        <source>Backup written to {folder}: {count} slots holding a file, in {seconds:.0f} s.</source>
+        <translation>备份已写入 {folder}：{count} 个有文件的槽，用时 {seconds:.0f} 秒。</translation>
+    </message>
+    <message>
+        <source>The backup failed: {error}</source>
+        <translation>备份失败：{error}</translation>
+    </message>
+</context>
+<context>
     <name>CodeView</name>
     <message>
         <source>Toggle comment</source>
@@ -408,6 +462,171 @@
     </message>
 </context>
 <context>
+    <name>DiffView</name>
+    <message>
+        <source>No difference: {old} and {new} are the same.</source>
+        <translation>没有差异：{old} 与 {new} 相同。</translation>
+    </message>
+    <message>
+        <source>{count} lines differ between {old} and {new}.</source>
+        <translation>{old} 与 {new} 之间有 {count} 行不同。</translation>
+    </message>
+</context>
+<context>
+    <name>DocumentTabs</name>
+    <message>
+        <source>The encoding the program is saved in</source>
+        <translation>程序保存时使用的编码</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>最近打开(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Untitled {n}</source>
+        <translation>未命名 {n}</translation>
+    </message>
+    <message>
+        <source>Open program</source>
+        <translation>打开程序</translation>
+    </message>
+    <message>
+        <source>The file {path} does not exist (any more).</source>
+        <translation>文件 {path} 不存在（已被移走或删除）。</translation>
+    </message>
+    <message>
+        <source>Cannot open {path}: {reason}</source>
+        <translation>无法打开 {path}：{reason}</translation>
+    </message>
+    <message>
+        <source>Save program as</source>
+        <translation>程序另存为</translation>
+    </message>
+    <message>
+        <source>Not saved to {path}: {reason}</source>
+        <translation>未保存到 {path}：{reason}</translation>
+    </message>
+    <message>
+        <source>{name} has unsaved changes. Save them?</source>
+        <translation>{name} 有未保存的修改。是否保存？</translation>
+    </message>
+    <message>
+        <source>These programs have unsaved changes. Save them?</source>
+        <translation>以下程序有未保存的修改。是否保存？</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>未保存的修改</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>（无）</translation>
+    </message>
+    <message>
+        <source>Programs ({patterns});;All files (*)</source>
+        <translation>程序 ({patterns});;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Not saved yet</source>
+        <translation>尚未保存</translation>
+    </message>
+    <message>
+        <source>Encoding: {encoding}, line ends {line_end}</source>
+        <translation>编码：{encoding}，行尾 {line_end}</translation>
+    </message>
+    <message>
+        <source>Slot: {slot} ({name})</source>
+        <translation>文件槽：{slot}（{name}）</translation>
+    </message>
+    <message>
+        <source>Program file</source>
+        <translation>程序文件</translation>
+    </message>
+</context>
+<context>
+    <name>FindBar</name>
+    <message>
+        <source>Find</source>
+        <translation>查找</translation>
+    </message>
+    <message>
+        <source>Replace with</source>
+        <translation>替换为</translation>
+    </message>
+    <message>
+        <source>Previous match (Shift+F3)</source>
+        <translation>上一个匹配（Shift+F3）</translation>
+    </message>
+    <message>
+        <source>Next match (F3)</source>
+        <translation>下一个匹配（F3）</translation>
+    </message>
+    <message>
+        <source>Match case</source>
+        <translation>区分大小写</translation>
+    </message>
+    <message>
+        <source>Whole word</source>
+        <translation>全字匹配</translation>
+    </message>
+    <message>
+        <source>Regular expression (Python syntax)</source>
+        <translation>正则表达式（Python 语法）</translation>
+    </message>
+    <message>
+        <source>Close the find bar</source>
+        <translation>关闭查找栏</translation>
+    </message>
+    <message>
+        <source>Replace</source>
+        <translation>替换</translation>
+    </message>
+    <message>
+        <source>Replace all</source>
+        <translation>全部替换</translation>
+    </message>
+    <message>
+        <source>Find…</source>
+        <translation>查找…</translation>
+    </message>
+    <message>
+        <source>Replace…</source>
+        <translation>替换…</translation>
+    </message>
+    <message>
+        <source>Find next</source>
+        <translation>查找下一个</translation>
+    </message>
+    <message>
+        <source>Find previous</source>
+        <translation>查找上一个</translation>
+    </message>
+    <message>
+        <source>Invalid pattern: {error}</source>
+        <translation>无效的查找模式：{error}</translation>
+    </message>
+    <message>
+        <source>No matches</source>
+        <translation>没有匹配</translation>
+    </message>
+    <message>
+        <source>{total} matches</source>
+        <translation>{total} 处匹配</translation>
+    </message>
+    <message>
+        <source>{current} of {total}</source>
+        <translation>第 {current} 处，共 {total} 处</translation>
+    </message>
+    <message>
+        <source>Invalid replacement: {error}</source>
+        <translation>无效的替换内容：{error}</translation>
+    </message>
+    <message>
+        <source>{count} replaced</source>
+        <translation>已替换 {count} 处</translation>
+    </message>
+</context>
+<context>
     <name>JogPad</name>
     <message>
         <source>Switch to debug mode</source>
@@ -685,14 +904,6 @@
         <translation>RobotAnno Studio</translation>
     </message>
     <message>
-        <source>Program: taught points are inserted at the cursor</source>
-        <translation>程序：示教点插入到光标处</translation>
-    </message>
-    <message>
-        <source>Program</source>
-        <translation>程序</translation>
-    </message>
-    <message>
         <source>Jog</source>
         <translation>点动</translation>
     </message>
@@ -713,8 +924,36 @@
         <translation>控制台</translation>
     </message>
     <message>
+        <source>Problems</source>
+        <translation>问题</translation>
+    </message>
+    <message>
+        <source>Slots</source>
+        <translation>文件槽</translation>
+    </message>
+    <message>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>新建(&amp;N)</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>打开(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>保存(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save &amp;as…</source>
+        <translation>另存为(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>&amp;Close tab</source>
+        <translation>关闭标签页(&amp;C)</translation>
     </message>
     <message>
         <source>Use a &amp;parameter file…</source>
@@ -763,6 +1002,22 @@
     <message>
         <source>C&amp;ontinue</source>
         <translation>继续(&amp;O)</translation>
+    </message>
+    <message>
+        <source>&amp;Try on simulator…</source>
+        <translation>在仿真器上试运行(&amp;T)…</translation>
+    </message>
+    <message>
+        <source>Upload…</source>
+        <translation>上传…</translation>
+    </message>
+    <message>
+        <source>Try on simulator</source>
+        <translation>在仿真器上试运行</translation>
+    </message>
+    <message>
+        <source>&amp;Slots</source>
+        <translation>文件槽(&amp;S)</translation>
     </message>
     <message>
         <source>Connection</source>
@@ -823,6 +1078,18 @@ Controller firmware: {firmware}</source>
     <message>
         <source>Asking the firmware version</source>
         <translation>查询固件版本</translation>
+    </message>
+    <message>
+        <source>The backup</source>
+        <translation>备份</translation>
+    </message>
+    <message>
+        <source>The restore</source>
+        <translation>恢复</translation>
+    </message>
+    <message>
+        <source>Try on simulator: open a program first.</source>
+        <translation>在仿真器上试运行：请先打开一个程序。</translation>
     </message>
     <message>
         <source>Device</source>
@@ -1119,6 +1386,166 @@ Controller firmware: {firmware}</source>
     </message>
 </context>
 <context>
+    <name>ReadSlotDialog</name>
+    <message>
+        <source>Read a slot</source>
+        <translation>读取文件槽</translation>
+    </message>
+    <message>
+        <source>Choose a slot…</source>
+        <translation>选择文件槽…</translation>
+    </message>
+    <message>
+        <source>&amp;Read into a new tab</source>
+        <translation>读入新标签页(&amp;R)</translation>
+    </message>
+    <message>
+        <source>C&amp;lose</source>
+        <translation>关闭(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Slot:</source>
+        <translation>文件槽：</translation>
+    </message>
+    <message>
+        <source>Choose the slot to read.</source>
+        <translation>请选择要读取的文件槽。</translation>
+    </message>
+    <message>
+        <source>Not connected, or a read is under way.</source>
+        <translation>未连接，或正在读取中。</translation>
+    </message>
+    <message>
+        <source>Reading {slot}…</source>
+        <translation>正在读取 {slot}…</translation>
+    </message>
+    <message>
+        <source>Reading failed: {error}</source>
+        <translation>读取失败：{error}</translation>
+    </message>
+</context>
+<context>
+    <name>RestoreDialog</name>
+    <message>
+        <source>Restore from a backup</source>
+        <translation>从备份恢复</translation>
+    </message>
+    <message>
+        <source>&amp;Load and compare</source>
+        <translation>载入并比较(&amp;L)</translation>
+    </message>
+    <message>
+        <source>&amp;Restore ticked</source>
+        <translation>恢复勾选项(&amp;R)</translation>
+    </message>
+    <message>
+        <source>C&amp;lose</source>
+        <translation>关闭(&amp;L)</translation>
+    </message>
+    <message>
+        <source>A backup folder</source>
+        <translation>备份文件夹</translation>
+    </message>
+    <message>
+        <source>Not connected: connect to a controller first.</source>
+        <translation>未连接：请先连接控制器。</translation>
+    </message>
+    <message>
+        <source>Not a usable backup: {error}</source>
+        <translation>不是可用的备份：{error}</translation>
+    </message>
+    <message>
+        <source>Reading the controller&apos;s copies of {count} slots…</source>
+        <translation>正在读取控制器中 {count} 个文件槽的内容…</translation>
+    </message>
+    <message>
+        <source>Writing {count} slots…</source>
+        <translation>正在写入 {count} 个文件槽…</translation>
+    </message>
+    <message>
+        <source>Reading the controller failed: {error}</source>
+        <translation>读取控制器失败：{error}</translation>
+    </message>
+    <message>
+        <source>Restored and verified: {slots}.</source>
+        <translation>已恢复并校验：{slots}。</translation>
+    </message>
+    <message>
+        <source>The restore failed: {error}</source>
+        <translation>恢复失败：{error}</translation>
+    </message>
+    <message>
+        <source>{changed} of {count} slots differ from the backup; the changed ones are ticked. Tick what to restore.</source>
+        <translation>{count} 个文件槽中有 {changed} 个与备份不同，已勾选不同的槽。请勾选要恢复的内容。</translation>
+    </message>
+    <message>
+        <source>changed</source>
+        <translation>已改变</translation>
+    </message>
+    <message>
+        <source>unchanged</source>
+        <translation>未改变</translation>
+    </message>
+    <message>
+        <source>(restored)</source>
+        <translation>（已恢复）</translation>
+    </message>
+    <message>
+        <source>{slot} (controller)</source>
+        <translation>{slot}（控制器）</translation>
+    </message>
+    <message>
+        <source>{slot} (backup)</source>
+        <translation>{slot}（备份）</translation>
+    </message>
+</context>
+<context>
+    <name>RestoreOffer</name>
+    <message>
+        <source>Restore unsaved programs</source>
+        <translation>恢复未保存的程序</translation>
+    </message>
+    <message>
+        <source>RobotAnno Studio ended without saving these programs. Restore them?</source>
+        <translation>RobotAnno Studio 上次退出时以下程序未保存。是否恢复？</translation>
+    </message>
+    <message>
+        <source>never saved</source>
+        <translation>从未保存</translation>
+    </message>
+    <message>
+        <source>{title} ({where}, {lines} lines)</source>
+        <translation>{title}（{where}，{lines} 行）</translation>
+    </message>
+    <message>
+        <source>Restore all</source>
+        <translation>全部恢复</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>丢弃</translation>
+    </message>
+</context>
+<context>
+    <name>RunToolbar</name>
+    <message>
+        <source>Pause (F7)</source>
+        <translation>暂停（F7）</translation>
+    </message>
+    <message>
+        <source>Continue (F8)</source>
+        <translation>继续（F8）</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>Executing line {line}</source>
+        <translation>正在执行第 {line} 行</translation>
+    </message>
+</context>
+<context>
     <name>SafetyPanel</name>
     <message>
         <source>Safety</source>
@@ -1194,6 +1621,179 @@ Controller firmware: {firmware}</source>
     <message>
         <source>RobotAnno Studio is already running, but it did not answer. Close it (or end it in the Task Manager) and start again.</source>
         <translation>RobotAnno Studio 已在运行，但没有应答。请关闭它（或在任务管理器中结束它）后重新启动。</translation>
+    </message>
+</context>
+<context>
+    <name>SlotActions</name>
+    <message>
+        <source>&amp;Upload current program…</source>
+        <translation>上传当前程序(&amp;U)…</translation>
+    </message>
+    <message>
+        <source>&amp;Read a slot into a tab…</source>
+        <translation>将文件槽读入标签页(&amp;R)…</translation>
+    </message>
+    <message>
+        <source>&amp;Back up controller…</source>
+        <translation>备份控制器(&amp;B)…</translation>
+    </message>
+    <message>
+        <source>Re&amp;store from backup…</source>
+        <translation>从备份恢复(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>Upload the program of the current tab to a controller slot (verified)</source>
+        <translation>将当前标签页的程序上传到控制器文件槽（带校验）</translation>
+    </message>
+    <message>
+        <source>Read a controller slot into a new tab</source>
+        <translation>将控制器文件槽读入新标签页</translation>
+    </message>
+    <message>
+        <source>Read the parameter file, oq and every slot into a backup folder</source>
+        <translation>将参数文件、oq 和所有文件槽读入备份文件夹</translation>
+    </message>
+    <message>
+        <source>Write chosen slots of a backup back to the controller</source>
+        <translation>将备份中选定的文件槽写回控制器</translation>
+    </message>
+    <message>
+        <source>Not connected: connect to a controller first</source>
+        <translation>未连接：请先连接控制器</translation>
+    </message>
+    <message>
+        <source>No program open to upload: open or write one first.</source>
+        <translation>没有可上传的程序：请先打开或编写一个程序。</translation>
+    </message>
+    <message>
+        <source>Reading {slot}…</source>
+        <translation>正在读取 {slot}…</translation>
+    </message>
+    <message>
+        <source>{slot} (controller)</source>
+        <translation>{slot}（控制器）</translation>
+    </message>
+    <message>
+        <source>{slot} read: {length} bytes.</source>
+        <translation>已读取 {slot}：{length} 字节。</translation>
+    </message>
+    <message>
+        <source>Reading the slot failed: {error}</source>
+        <translation>读取文件槽失败：{error}</translation>
+    </message>
+</context>
+<context>
+    <name>SlotChoice</name>
+    <message>
+        <source>oq (homing file)</source>
+        <translation>oq（回零文件）</translation>
+    </message>
+    <message>
+        <source>INI (parameter file)</source>
+        <translation>INI（参数文件）</translation>
+    </message>
+    <message>
+        <source>T_0 (run file, ST)</source>
+        <translation>T_0（运行文件，ST）</translation>
+    </message>
+</context>
+<context>
+    <name>SlotManagerPanel</name>
+    <message>
+        <source>Slot</source>
+        <translation>文件槽</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>名称</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>大小</translation>
+    </message>
+    <message>
+        <source>Hash</source>
+        <translation>哈希</translation>
+    </message>
+    <message>
+        <source>Last from this PC</source>
+        <translation>本机最近操作</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>Read &amp;all</source>
+        <translation>全部读取(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Read every slot from the controller (about half a minute)</source>
+        <translation>从控制器读取所有文件槽（约半分钟）</translation>
+    </message>
+    <message>
+        <source>&amp;Open</source>
+        <translation>打开(&amp;O)</translation>
+    </message>
+    <message>
+        <source>Read the selected slot into a new tab</source>
+        <translation>将所选文件槽读入新标签页</translation>
+    </message>
+    <message>
+        <source>&amp;Upload current here</source>
+        <translation>将当前程序上传到此处(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Upload the program of the current tab to the selected slot</source>
+        <translation>将当前标签页的程序上传到所选文件槽</translation>
+    </message>
+    <message>
+        <source>written {when}</source>
+        <translation>{when} 写入</translation>
+    </message>
+    <message>
+        <source>read {when}</source>
+        <translation>{when} 读取</translation>
+    </message>
+    <message>
+        <source>Drifted</source>
+        <translation>已偏离</translation>
+    </message>
+    <message>
+        <source>Empty</source>
+        <translation>空</translation>
+    </message>
+    <message>
+        <source>As read</source>
+        <translation>与读取时一致</translation>
+    </message>
+    <message>
+        <source>Not read</source>
+        <translation>未读取</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s {slot} holds {size} bytes ({hash}); this PC wrote {written} bytes ({written_hash}) there on {when}: changed since, by someone or something else.</source>
+        <translation>控制器的 {slot} 中有 {size} 字节（{hash}）；本机于 {when} 在此写入了 {written} 字节（{written_hash}）：此后已被他人或其他程序修改。</translation>
+    </message>
+    <message>
+        <source>Reading every slot…</source>
+        <translation>正在读取所有文件槽…</translation>
+    </message>
+    <message>
+        <source>Reading every slot: {done} of {total}…</source>
+        <translation>正在读取所有文件槽：{done} / {total}…</translation>
+    </message>
+    <message>
+        <source>Read {count} slots: {stored} hold a file, {drifted} drifted.</source>
+        <translation>已读取 {count} 个文件槽：{stored} 个有文件，{drifted} 个已偏离。</translation>
+    </message>
+    <message>
+        <source>Reading the slots failed: {error}</source>
+        <translation>读取文件槽失败：{error}</translation>
+    </message>
+    <message>
+        <source>Not connected: connect to a controller first.</source>
+        <translation>未连接：请先连接控制器。</translation>
     </message>
 </context>
 <context>
@@ -1314,6 +1914,258 @@ Controller firmware: {firmware}</source>
     <message>
         <source>Copy the selected records as text</source>
         <translation>将选中的记录复制为文本</translation>
+    </message>
+</context>
+<context>
+    <name>TransferRate</name>
+    <message>
+        <source>{rate} B/s, {left} s left</source>
+        <translation>{rate} 字节/秒，剩余 {left} 秒</translation>
+    </message>
+</context>
+<context>
+    <name>TryOnSimulator</name>
+    <message>
+        <source>Try on simulator</source>
+        <translation>在仿真器上试运行</translation>
+    </message>
+    <message>
+        <source>Simulator — no real controller is touched</source>
+        <translation>仿真器 — 不会操作任何真实控制器</translation>
+    </message>
+    <message>
+        <source>Real time</source>
+        <translation>实时</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>运行</translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation>继续</translation>
+    </message>
+    <message>
+        <source>Continue after a pause of the program (STO)</source>
+        <translation>程序暂停（STO）后继续</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>Speed:</source>
+        <translation>速度：</translation>
+    </message>
+    <message>
+        <source>Inputs (pressed: high, reads 1)</source>
+        <translation>输入（按下：高电平，读数为 1）</translation>
+    </message>
+    <message>
+        <source>Input {n} (P{n}): high while pressed in</source>
+        <translation>输入 {n}（P{n}）：按下时为高电平</translation>
+    </message>
+    <message>
+        <source>Not started: {reason}</source>
+        <translation>未启动：{reason}</translation>
+    </message>
+    <message>
+        <source>Starting the simulator…</source>
+        <translation>正在启动仿真器…</translation>
+    </message>
+    <message>
+        <source>stopped before the program started</source>
+        <translation>程序开始前已停止</translation>
+    </message>
+    <message>
+        <source>Stopping…</source>
+        <translation>正在停止…</translation>
+    </message>
+    <message>
+        <source>the window was closed</source>
+        <translation>窗口已关闭</translation>
+    </message>
+    <message>
+        <source>failed: {error}</source>
+        <translation>失败：{error}</translation>
+    </message>
+    <message>
+        <source>failed: no simulated controller behind the private port</source>
+        <translation>失败：专用端口后没有仿真控制器</translation>
+    </message>
+    <message>
+        <source>Running on the simulator…</source>
+        <translation>正在仿真器上运行…</translation>
+    </message>
+    <message>
+        <source>Trial over: no real controller was touched.</source>
+        <translation>试运行结束：没有操作任何真实控制器。</translation>
+    </message>
+    <message>
+        <source>The trial ended: {why}.</source>
+        <translation>试运行结束：{why}。</translation>
+    </message>
+    <message>
+        <source>Stopped with the Stop button.</source>
+        <translation>已用停止按钮停止。</translation>
+    </message>
+    <message>
+        <source>Lines executed: {n}</source>
+        <translation>已执行行数：{n}</translation>
+    </message>
+    <message>
+        <source>Time taken (simulated): {s} s</source>
+        <translation>用时（仿真）：{s} 秒</translation>
+    </message>
+    <message>
+        <source>Registers changed: {changes}</source>
+        <translation>改变的寄存器：{changes}</translation>
+    </message>
+    <message>
+        <source>Registers changed: none</source>
+        <translation>改变的寄存器：无</translation>
+    </message>
+    <message>
+        <source>Alarms: {alarms}</source>
+        <translation>报警：{alarms}</translation>
+    </message>
+    <message>
+        <source>Soft limits are off in the parameter file (_sIRQ=1): on the arm, the controller would not stop a move beyond them.</source>
+        <translation>参数文件中软限位已关闭（_sIRQ=1）：在真实机械臂上，控制器不会阻止超出软限位的运动。</translation>
+    </message>
+    <message>
+        <source>Alarms: none</source>
+        <translation>报警：无</translation>
+    </message>
+</context>
+<context>
+    <name>UploadDialog</name>
+    <message>
+        <source>Upload a program</source>
+        <translation>上传程序</translation>
+    </message>
+    <message>
+        <source>Choose a slot…</source>
+        <translation>选择文件槽…</translation>
+    </message>
+    <message>
+        <source>Slot:</source>
+        <translation>文件槽：</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>名称：</translation>
+    </message>
+    <message>
+        <source>Header:</source>
+        <translation>文件头：</translation>
+    </message>
+    <message>
+        <source>Upload in spite of the errors</source>
+        <translation>仍然上传（忽略错误）</translation>
+    </message>
+    <message>
+        <source>&amp;Upload</source>
+        <translation>上传(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel upload</source>
+        <translation>取消上传(&amp;C)</translation>
+    </message>
+    <message>
+        <source>C&amp;lose</source>
+        <translation>关闭(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Not connected: connect to a controller first.</source>
+        <translation>未连接：请先连接控制器。</translation>
+    </message>
+    <message>
+        <source>Choose the slot to write.</source>
+        <translation>请选择要写入的文件槽。</translation>
+    </message>
+    <message>
+        <source>The file needs a name: the controller stores it with the program.</source>
+        <translation>文件需要名称：控制器会将其与程序一起保存。</translation>
+    </message>
+    <message>
+        <source>Checking the program…</source>
+        <translation>正在检查程序…</translation>
+    </message>
+    <message>
+        <source>The checker reports {count} errors: fix them (see Problems), or tick the override.</source>
+        <translation>检查器报告 {count} 个错误：请修正（见“问题”面板），或勾选忽略错误。</translation>
+    </message>
+    <message>
+        <source>This program cannot be sent: {reason}</source>
+        <translation>此程序无法发送：{reason}</translation>
+    </message>
+    <message>
+        <source>WR={slot}, {name}, {length} bytes ({encoding})</source>
+        <translation>WR={slot}，{name}，{length} 字节（{encoding}）</translation>
+    </message>
+    <message>
+        <source>The checker reports {count} errors in this program.</source>
+        <translation>检查器报告此程序有 {count} 个错误。</translation>
+    </message>
+    <message>
+        <source>The checker reports no errors.</source>
+        <translation>检查器未报告错误。</translation>
+    </message>
+    <message>
+        <source>Upload with errors?</source>
+        <translation>带错误上传？</translation>
+    </message>
+    <message>
+        <source>The checker reports {count} errors in this program. The controller may stop on them or move in a way you did not mean. Upload all the same?</source>
+        <translation>检查器报告此程序有 {count} 个错误。控制器可能会因此停止，或以非预期的方式运动。仍然上传吗？</translation>
+    </message>
+    <message>
+        <source>Sending to {slot}…</source>
+        <translation>正在发送到 {slot}…</translation>
+    </message>
+    <message>
+        <source>Cancelling: the controller drops the incomplete file after its 2 s timeout, and {slot} keeps what it held.</source>
+        <translation>正在取消：控制器会在 2 秒超时后丢弃不完整的文件，{slot} 保持原有内容。</translation>
+    </message>
+    <message>
+        <source>Verifying: reading {slot} back…</source>
+        <translation>正在校验：回读 {slot}…</translation>
+    </message>
+    <message>
+        <source>Uploaded and verified: {slot} holds “{name}”, {length} bytes, the same as sent.</source>
+        <translation>已上传并校验：{slot} 中为“{name}”，{length} 字节，与发送内容一致。</translation>
+    </message>
+    <message>
+        <source>Upload cancelled: {slot} keeps what it held before.</source>
+        <translation>上传已取消：{slot} 保持原有内容。</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s copy differs from the program ({error}): the diff shows where. Upload again.</source>
+        <translation>控制器中的内容与程序不同（{error}）：差异视图显示了不同之处。请重新上传。</translation>
+    </message>
+    <message>
+        <source>{slot} (controller)</source>
+        <translation>{slot}（控制器）</translation>
+    </message>
+    <message>
+        <source>sent</source>
+        <translation>已发送</translation>
+    </message>
+    <message>
+        <source>Upload failed: {error}</source>
+        <translation>上传失败：{error}</translation>
+    </message>
+</context>
+<context>
+    <name>dialog</name>
+    <message>
+        <source>Folder:</source>
+        <translation>文件夹：</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>选择…</translation>
     </message>
 </context>
 </TS>
