@@ -241,6 +241,9 @@ class DocumentTabs(QTabWidget):
         self.addTab(editor, "")
         self._show_title(document)
         self.setCurrentWidget(editor)
+        # The keys typed next belong to the new tab: left where it was (the console's send line), the focus
+        # would take the program and Enter would send it to the controller.
+        editor.view.setFocus()
         return document
 
     # --- the File menu's actions (no arguments: a QAction's `checked` must not land in a parameter) --

@@ -81,3 +81,26 @@ def test_the_new_and_close_tab_actions_work_from_the_menu(window: MainWindow) ->
     assert len(window.documents.documents()) == before + 1 and window.documents.current_editor().text() == ""
     actions["&Close tab"].trigger()
     assert len(window.documents.documents()) == before
+
+
+def test_a_new_or_opened_tab_takes_the_keyboard_from_the_console(qtbot, window: MainWindow, tmp_path) -> None:
+    # Typed after Ctrl+N, a program must land in the new tab; left in the console (its send line, when
+    # connected: Enter sends it to the controller) it is lost or worse.
+    window.activateWindow()
+    qtbot.waitUntil(window.isActiveWindow, timeout=3000)
+    window.docks["console_dock"].raise_()
+    window.console.search.setFocus()
+    qtbot.waitUntil(window.console.search.hasFocus, timeout=3000)
+    actions = {a.text(): a for a in window.menuBar().actions()[0].menu().actions()}
+    actions["&New"].trigger()
+    qtbot.waitUntil(lambda: _typing_goes_to(window.documents.current_editor().view), timeout=3000)
+    window.console.search.setFocus()
+    qtbot.waitUntil(window.console.search.hasFocus, timeout=3000)
+    path = tmp_path / "opened.txt"
+    path.write_bytes(b"G06 T=5\r\n")
+    window.documents.open_file(path)
+    qtbot.waitUntil(lambda: _typing_goes_to(window.documents.current_editor().view), timeout=3000)
+
+
+def _typing_goes_to(widget) -> bool:
+    return QApplication.focusWidget() is widget
