@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING
 from app import __version__
 from app.device import conventions
 from app.device.events import JobKind
-from app.device.file_transfer import BATCH_READ, file_mode, read_in_file_mode, write_slot
+from app.device.file_transfer import batch_timings, file_mode, read_in_file_mode, write_slot
 from app.device.jobs import Job, JobFailed
 from app.device.protocol import Slot, SlotKind
 from app.device.slot_records import SlotRecords, content_hash
@@ -140,6 +140,7 @@ def backup(
         slots = backup_slots()
         bodies: dict[Slot, bytes] = {}
         with file_mode(session, job):
+            timings = batch_timings(session, job)
             for i, slot in enumerate(slots):
                 session.progress(job, i, len(slots), slot.wire_name)
                 if slot.kind is SlotKind.PARAMETERS:
@@ -147,7 +148,7 @@ def backup(
                 else:
                     n, twice = conventions.SLOT_READ_MAX_BYTES, False
                 bodies[slot] = read_in_file_mode(
-                    session, job, slot, n, BATCH_READ, twice=twice, byte_progress=False
+                    session, job, slot, n, timings, twice=twice, byte_progress=False
                 )
             session.progress(job, len(slots), len(slots))
         target = _new_folder(folder)

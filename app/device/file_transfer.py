@@ -8,6 +8,7 @@ refused at once while a program runs or homes, since entering file mode would st
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -41,8 +42,10 @@ class ReadTimings:
 
 # One slot read on its own: patient (a slow controller costs nothing but time).
 SINGLE_READ = ReadTimings(conventions.FILE_TIMEOUT_S, _READ_QUIET_S)
-# Many slots in a row (backup, read all): 121 slots at 2 s each would take four minutes.
+# Many slots in a row (backup, read all): 121 slots at 2 s each would take four minutes. The least: a
+# controller that answers later gets longer ones (`batch_timings`).
 BATCH_READ = ReadTimings(conventions.READ_EMPTY_QUIET_S, conventions.READ_END_QUIET_S)
+_BATCH_MARGIN = 3.0  # a batch waits this many times the delay the parameter file's answer took
 
 
 @dataclass(frozen=True, slots=True)
@@ -178,9 +181,10 @@ def read_slots(session: Session, slots: list[Slot], n: int, *, restore_mode: boo
     def work(job: Job) -> dict[Slot, bytes]:
         out: dict[Slot, bytes] = {}
         with file_mode(session, job, restore_mode=restore_mode):
+            timings = batch_timings(session, job)
             for i, slot in enumerate(slots):
                 session.progress(job, i, len(slots), slot.wire_name)
-                out[slot] = read_in_file_mode(session, job, slot, n, BATCH_READ, byte_progress=False)
+                out[slot] = read_in_file_mode(session, job, slot, n, timings, byte_progress=False)
             session.progress(job, len(slots), len(slots))
         return out
 
@@ -230,6 +234,29 @@ def read_in_file_mode(
                 )
             )
     return body
+
+
+def batch_timings(session: Session, job: Job) -> ReadTimings:
+    """Inside a job, in file mode: the quiet times for reading many slots of this controller. With the
+    fixed BATCH_READ, a controller whose answer starts later would have each slot taken as empty and its
+    late bytes read as the next slot's (a program shown, backed up and restored under another slot). So
+    the parameter file, never empty on a controller, is read patiently first and the delay to its first
+    byte measured: a batch waits `_BATCH_MARGIN` times that, at least BATCH_READ. A controller that sends
+    no parameter file gets the patient single-read timings."""
+    delays: list[float] = []
+    _read(
+        session,
+        job,
+        Slot.parameters(),
+        conventions.PARAMETER_READ_MAX_BYTES,
+        SINGLE_READ,
+        _no_progress,
+        delays,
+    )
+    if not delays:
+        return SINGLE_READ
+    wait = _BATCH_MARGIN * delays[0]
+    return ReadTimings(max(BATCH_READ.empty_s, wait), max(BATCH_READ.end_s, wait))
 
 
 @contextmanager
@@ -306,9 +333,11 @@ def _read(
     n: int,
     timings: ReadTimings,
     report: Callable[[int, int], None] | None = None,
+    first_byte_delays: list[float] | None = None,
 ) -> bytes:
     """`WR=…,n` and the bytes that answer it: over `timings.empty_s` after the request has gone out with
-    none come (an empty slot), or `timings.end_s` after the last one (min(n, stored length) bytes)."""
+    none come (an empty slot), or `timings.end_s` after the last one (min(n, stored length) bytes). The
+    seconds from the request's leaving to its first byte are appended to `first_byte_delays`."""
     if report is None:
         report = lambda done, total: session.progress(job, done, total)  # noqa: E731
     link = session.require_link()
@@ -324,10 +353,13 @@ def _read(
                 Text(f"the request to read {slot} could not be sent", f"无法发送读取 {slot} 的请求")
             )
         job.check_cancelled()
+        sent_at = time.monotonic()
         while got < n:
             quiet = timings.end_s if got else timings.empty_s
             if session.wait_for(job, lambda m: isinstance(m, RawData), mark, quiet) is None:
                 break  # nothing (an empty slot) or no more: a shorter file has simply ended
+            if first_byte_delays is not None and not got:
+                first_byte_delays.append(time.monotonic() - sent_at)
             for seq, message in session.log.since(mark):
                 mark = seq
                 if isinstance(message, RawData):
