@@ -25,6 +25,7 @@ from app.device import protocol
 from app.device.events import JobFinished
 from app.device.file_transfer import VerifyFailed, upload
 from app.device.jobs import JobCancelled
+from app.device.messages import Mode
 from app.device.protocol import Slot as ControllerSlot
 from app.editor.program_editor import ProgramEditor
 from app.ui.context import StudioContext
@@ -69,11 +70,14 @@ class UploadDialog(QDialog):
         super().__init__(parent)
         self.setObjectName("upload_dialog")
         self.setWindowTitle(self.tr("Upload a program"))
+        # At its natural ~300 px the header line wrapped and its form row cut it in half.
+        self.setMinimumWidth(460)
         self._context = context
         self._editor: ProgramEditor | None = editor
         self._message_length = 0  # bytes of header and body: the progress of the sending phase
         self._body = b""
         self._started: tuple[ControllerSlot, str] | None = None
+        self._problem_shown = False  # the status says why the upload cannot start (taken back once it can)
         self.confirmation: QMessageBox | None = None
         self.follower = JobFollower(context.bridge, self)
         self.follower.progressed.connect(self._on_progress)
@@ -144,6 +148,7 @@ class UploadDialog(QDialog):
         editor.findings_changed.connect(self._refresh)
         editor.destroyed.connect(self._on_editor_gone)
         context.bridge.state_changed.connect(self._refresh)
+        context.bridge.mode_changed.connect(self._refresh)
         self.finished.connect(self._detach)
         if not editor.live_check.current:
             editor.live_check.check_now()  # the verdict of the text as it stands, not of an older one
@@ -159,6 +164,9 @@ class UploadDialog(QDialog):
         """Why the upload cannot start now; empty where it can."""
         if not self._context.session.state.is_open:
             return self.tr("Not connected: connect to a controller first.")
+        if self._context.session.mode in (Mode.RUN, Mode.HOMING):
+            return self.tr("The controller is running a program or homing: an upload would stop it. Stop it "
+                           "first (Idle).")  # fmt: skip
         if chosen(self.slot) is None:
             return self.tr("Choose the slot to write.")
         if not self.name.text().strip():
@@ -216,8 +224,12 @@ class UploadDialog(QDialog):
         self.close_button.setEnabled(not running)
         for widget in (self.slot, self.name, self.override):
             widget.setEnabled(not running)
-        if not running and problem and not self._started:
-            self.status.setText(problem)
+        if not running and not self._started:
+            if problem:
+                self.status.setText(problem)
+            elif self._problem_shown:
+                self.status.clear()  # the advice is followed: it must not stand beside an enabled Upload
+            self._problem_shown = bool(problem)
 
     # --- the upload -------------------------------------------------------------------------------
     @Slot()

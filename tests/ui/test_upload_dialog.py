@@ -151,3 +151,28 @@ def test_upload_needs_a_connection_a_slot_and_a_name(qtbot, window, tmp_path) ->
     assert dialog.start_button.toolTip().startswith("The file needs a name")
     dialog.name.setText("x")
     assert dialog.start_button.isEnabled()
+
+
+def test_upload_is_refused_before_it_starts_while_a_program_runs(qtbot, window, tmp_path) -> None:
+    # Entering file mode would stop the running program: the dialog says so instead of a failed job.
+    connect_sim(qtbot, window, tmp_path)
+    session = window.context.session
+    assert upload(session, Slot.run(0), "loop", "G08 AGAIN:\nG06 T=100\nG08 AJMP AGAIN\n").result(10).verified
+    session.set_mode(Mode.RUN).result(10)
+    dialog = _dialog(qtbot, window, CLEAN, Slot.run(4))
+    qtbot.waitUntil(lambda: session.mode is Mode.RUN, timeout=5000)
+    qtbot.waitUntil(lambda: "running a program" in dialog.start_button.toolTip(), timeout=5000)
+    assert not dialog.start_button.isEnabled()
+    assert "running a program" in dialog.status.text()
+    session.set_mode(Mode.IDLE).result(10)
+    qtbot.waitUntil(dialog.start_button.isEnabled, timeout=5000)
+    assert "running a program" not in dialog.status.text()
+
+
+def test_ticking_the_override_takes_back_the_advice_to_tick_it(qtbot, window, tmp_path) -> None:
+    connect_sim(qtbot, window, tmp_path)
+    dialog = _dialog(qtbot, window, WITH_ERROR, Slot.run(7))
+    assert "tick the override" in dialog.status.text()
+    dialog.override.setChecked(True)
+    assert dialog.start_button.isEnabled()
+    assert "tick the override" not in dialog.status.text()
