@@ -372,8 +372,8 @@ def _read(
 
 
 def _leave_file_mode(session: Session, job: Job, back_to: Mode) -> None:
-    """0x10, and 0x14 after it where debug mode is to be restored. Not after a cancel: an emergency stop
-    cancels the job, and a mode byte sent after its 0x10 would undo it (idle is then where it stays)."""
+    """0x10, and 0x14 after it where debug mode is to be restored (also after the technician's cancel).
+    Not after an emergency stop (the job is then halted): a mode byte sent after its 0x10 would undo it."""
     link = session.link
     if link is None or session.mode is not Mode.FILE:
         return
@@ -381,5 +381,8 @@ def _leave_file_mode(session: Session, job: Job, back_to: Mode) -> None:
         return  # it was in file mode before the job (a mode change, or a transfer told to stay there)
     link.send(protocol.control(ControlByte.IDLE), Origin.UPLOAD)
     session.note_mode(None)  # polling resumes and learns the mode
-    if back_to is Mode.DEBUG and not job.cancelled and session.state.is_open:
-        link.send(protocol.control(ControlByte.DEBUG), Origin.UPLOAD)
+    if back_to is Mode.DEBUG and not job.halted and session.state.is_open:
+        ticket = link.send(protocol.control(ControlByte.DEBUG), Origin.UPLOAD)
+        # A stop that came between the check and the send: its discard of the queue may have missed it.
+        if job.halted:
+            link.cancel(ticket)

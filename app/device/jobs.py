@@ -42,13 +42,22 @@ class Job:
     kind: JobKind
     future: Future = field(default_factory=Future)
     _cancel: threading.Event = field(default_factory=threading.Event)
+    _halt: threading.Event = field(default_factory=threading.Event)
 
-    def cancel(self) -> None:
+    def cancel(self, *, halt: bool = False) -> None:
+        """`halt`: cancelled by an emergency stop or a lost port (JobRunner.cancel_all), after which the job
+        must send nothing more, not even a mode byte that would restore the mode it found."""
+        if halt:
+            self._halt.set()
         self._cancel.set()
 
     @property
     def cancelled(self) -> bool:
         return self._cancel.is_set()
+
+    @property
+    def halted(self) -> bool:
+        return self._halt.is_set()
 
     def check_cancelled(self) -> None:
         if self._cancel.is_set():
@@ -101,11 +110,11 @@ class JobRunner:
         """Cancel the running job and everything queued (after an emergency stop or a lost port)."""
         with self._lock:
             if self._current is not None:
-                self._current.cancel()
+                self._current.cancel(halt=True)
             queued = [job for job, _ in self._queue]
             self._queue.clear()
             for job in queued:
-                job.cancel()
+                job.cancel(halt=True)
         for job in queued:  # outside the lock: the emit runs the session's listener
             self._finish(job, JobCancelled(Text(f"{job.kind.value} cancelled", "已取消")))
 
