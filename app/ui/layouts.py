@@ -6,7 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from enum import Enum
 
-from PySide6.QtCore import QByteArray, QObject, Qt, Slot
+from PySide6.QtCore import QByteArray, QObject, QSize, Qt, Slot
 from PySide6.QtGui import QAction, QActionGroup
 from PySide6.QtWidgets import QDockWidget, QFrame, QMainWindow, QScrollArea, QWidget
 
@@ -16,8 +16,18 @@ from app.ui.settings import Settings
 # Bump when docks are added or renamed, or a default changes, so that an old saved state is not applied.
 LAYOUT_VERSION = 6
 
+# The window at its first start (no saved geometry), unless the screen's free area is smaller.
+FIRST_SIZE = QSize(1280, 800)
+_TITLE_BAR = 32  # the frame's, above the client area that resize() sets (Windows 10/11 at 100 %: 31 px)
+
 Area = Qt.DockWidgetArea
 _VERTICAL, _HORIZONTAL = Qt.Orientation.Vertical, Qt.Orientation.Horizontal
+
+
+def first_size(available: QSize) -> QSize:
+    """The window's first size on a screen whose free area (less the taskbar) is `available`: a 1366x768
+    laptop leaves 728 px, so 800 would put the status bar below the screen's edge."""
+    return FIRST_SIZE.boundedTo(QSize(available.width(), available.height() - _TITLE_BAR))
 
 
 class Layout(Enum):

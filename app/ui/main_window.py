@@ -34,7 +34,7 @@ from app.ui.device_panel import DevicePanel
 from app.ui.escape_stop import EscapeStop
 from app.ui.jog_panel import JogPanel
 from app.ui.language import message_language
-from app.ui.layouts import LayoutSwitcher, scrolling
+from app.ui.layouts import LayoutSwitcher, first_size, scrolling
 from app.ui.parameter_source_label import ParameterSourceLabel
 from app.ui.position_panel import PositionPanel
 from app.ui.run_monitor import RunMonitor, RunToolbar
@@ -56,7 +56,7 @@ class MainWindow(QMainWindow):
         self._context = context
         self.setWindowTitle(self.tr("RobotAnno Studio"))
         self.setObjectName("main_window")
-        self.resize(1280, 800)
+        self.resize(first_size(self.screen().availableGeometry().size()))  # a saved geometry wins
 
         self.connect_bar = ConnectBar(simulator_url, self)
         self.status = ConnectionStatus(self)

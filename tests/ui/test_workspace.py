@@ -7,6 +7,7 @@ from collections.abc import Iterator
 
 import pytest
 from PySide6.QtCore import QCoreApplication, QRect, Qt
+from PySide6.QtGui import QScreen
 from PySide6.QtWidgets import QDockWidget, QScrollArea, QWidget
 from studio_fixtures import close_window, open_window, tcp_simulator
 
@@ -191,3 +192,15 @@ def test_the_emergency_stop_is_on_screen_in_every_layout(window: MainWindow) -> 
         action.trigger()
         QCoreApplication.processEvents()
         assert button.isVisible() and button.visibleRegion().boundingRect().size() == button.size()
+
+
+def test_the_first_start_fits_the_screen_it_opens_on(qtbot, tmp_path, monkeypatch) -> None:
+    # No saved geometry yet: at 1280x800 the status bar of a 1366x768 laptop was below the screen's edge.
+    laptop = QRect(0, 0, 1366, 728)  # the free area beside Windows's 40 px taskbar
+    monkeypatch.setattr(QScreen, "availableGeometry", lambda _screen: laptop)
+    window = open_window(qtbot, tmp_path)
+    try:
+        assert window.width() <= LAPTOP[0] and window.height() <= LAPTOP[1]  # room left for the title bar
+        assert window.height() >= window.minimumSizeHint().height()
+    finally:
+        close_window(window)
