@@ -89,11 +89,17 @@ def test_the_vendors_input_capture_example_calls_its_part_when_the_input_is_held
         levels.append(controller.machine.pins.outputs[14])
     changes = [b for a, b in itertools.pairwise(levels) if a != b]
     assert changes[:4] == [True, False, True, False]
-    assert wait_until(lambda: {"G08 IF V295>#400 ACALL ZHOUO14", "G06 O=P14.1"} <= set(shown(sim)))
+    # The echoes reach the session's log a moment after the simulated lines ran: wait for all of them.
+    part = ["G06 O=P14.1", "G06 T=400", "G06 O=P14.0"]
+    assert wait_until(lambda: "G08 ZHOUO14:" in shown(sim) and _after(shown(sim), "G08 ZHOUO14:", 3) == part)
     shows = shown(sim)
     call = shows.index("G08 ZHOUO14:")
     assert shows[call - 1] == "G08 IF V295>#400 ACALL ZHOUO14"
-    assert shows[call + 1 : call + 4] == ["G06 O=P14.1", "G06 T=400", "G06 O=P14.0"]
+
+
+def _after(lines: list[str], line: str, count: int) -> list[str]:
+    start = lines.index(line) + 1
+    return lines[start : start + count]
 
 
 def test_run_mode_end_to_end_with_pause_continue_and_idle(sim: SimSession) -> None:
