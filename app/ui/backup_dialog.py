@@ -44,6 +44,13 @@ def _folder_row(dialog: QDialog, edit: QLineEdit, choose: Callable[[], None]) ->
     return row
 
 
+def _room_for_lines(label: QLabel, lines: int) -> None:
+    """A wrapped message with the height of `lines` lines kept for it: a dialog does not grow when a wrapped
+    label's text does, so the verdict of a backup (a long folder path) was cut after its first line."""
+    label.setWordWrap(True)
+    label.setMinimumHeight(label.fontMetrics().lineSpacing() * lines)
+
+
 class BackupDialog(QDialog):
     """Opened with `open()`; *Back up* reads INI, oq and every slot into a new timestamped folder under the
     chosen one. `last_backup` is the Backup made last."""
@@ -59,6 +66,7 @@ class BackupDialog(QDialog):
         super().__init__(parent)
         self.setObjectName("backup_dialog")
         self.setWindowTitle(self.tr("Back up the controller"))
+        self.setMinimumWidth(460)  # the folder's path and the verdict readable, not cut at ~280 px
         self._context = context
         self._records = records
         self._firmware = firmware
@@ -74,7 +82,7 @@ class BackupDialog(QDialog):
             self.tr("Reads the parameter file, oq and T_0 … T_120 (about half a minute)."), self
         )
         self.status.setObjectName("backup_status")
-        self.status.setWordWrap(True)
+        _room_for_lines(self.status, 3)
         self.status.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
         self.start_button = QPushButton(self.tr("&Back up"), self)
         self.start_button.setObjectName("backup_start")
@@ -188,7 +196,7 @@ class RestoreDialog(QDialog):
         self.progress = QProgressBar(self)
         self.status = QLabel(self)
         self.status.setObjectName("restore_status")
-        self.status.setWordWrap(True)
+        _room_for_lines(self.status, 3)
         self.status.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
         self.restore_button = QPushButton(self.tr("&Restore ticked"), self)
         self.restore_button.setObjectName("restore_start")

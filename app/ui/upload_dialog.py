@@ -110,6 +110,8 @@ class UploadDialog(QDialog):
         self.status = QLabel(self)
         self.status.setObjectName("upload_status")
         self.status.setWordWrap(True)
+        # A dialog does not grow with a wrapped label's text: room for the longest verdict (a failed verify).
+        self.status.setMinimumHeight(self.status.fontMetrics().lineSpacing() * 3)
         self.status.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
         self.diff = DiffView(self)
         self.diff.setObjectName("upload_diff")

@@ -139,3 +139,13 @@ def test_backup_then_restore_through_the_dialogs(qtbot, studio, tmp_path) -> Non
     assert restore.status.text() == "Restored and verified: T_1."
     assert _controller(studio).slot("T_1").body == original.replace("\n", "\r\n").encode("gbk")
     assert restore.item_of(Slot.run(1)).text().endswith("(restored)")
+
+
+def test_the_backup_verdict_is_shown_whole_with_a_long_folder(qtbot, studio) -> None:
+    dialog = studio.slot_actions.back_up()
+    folder = "C:\\Users\\Technician\\AppData\\Local\\RobotAnno Studio\\backups\\backup-20261218-044120"
+    dialog.status.setText(f"Backup written to {folder}: 3 slots holding a file, in 26 s.")
+    qtbot.waitUntil(lambda: dialog.status.height() >= dialog.status.heightForWidth(dialog.status.width()))
+    qtbot.wait(50)  # a relayout still to come would be seen here
+    assert dialog.status.height() >= dialog.status.heightForWidth(dialog.status.width())
+    dialog.close_button.click()
