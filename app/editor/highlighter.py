@@ -9,7 +9,7 @@ from PySide6.QtCore import QTimer, Signal, Slot
 from PySide6.QtGui import QColor, QFont, QSyntaxHighlighter, QTextCharFormat, QTextDocument, QTextLayout
 
 from app.editor.columns import utf16_positions
-from app.editor.spans import styled_spans
+from app.program.lexer_spans import line_spans
 from app.program.tokens import TokenKind
 
 # colour, bold, italic, one distinct style per kind; kinds not named here keep the plain format.
@@ -152,7 +152,7 @@ class ProgramHighlighter(QSyntaxHighlighter):
         """The styled tokens of a text: start and length in Qt's UTF-16 units, and the kind's value (a
         TokenKind's hash is Python code, its value's is not)."""
         positions = utf16_positions(text)
-        spans = styled_spans(text, self._words)
+        spans = line_spans(text, self._words)
         if positions is None:
             runs = tuple([(start, end - start, kind._value_) for start, end, kind in spans])
         else:

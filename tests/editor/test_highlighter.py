@@ -7,6 +7,7 @@ from PySide6.QtGui import QTextCharFormat, QTextDocument
 
 from app.editor.highlighter import FIRST_SCREEN_LINES, ProgramHighlighter
 from app.editor.program_editor import ProgramEditor
+from app.program.lexer_spans import SPAN_KINDS
 from app.program.tokens import TokenKind
 
 _kept: list[QTextDocument] = []  # the highlighter is the document's child: the document must outlive it
@@ -89,3 +90,13 @@ def test_a_long_text_is_coloured_first_screen_first_then_progressively(qtbot) ->
     assert document.findBlockByNumber(lines - 1).layout().formats() == []  # 5,000 lines take many slices
     qtbot.waitUntil(lambda: not editor.highlighter.in_progress, timeout=20000)
     assert all(document.findBlockByNumber(n).layout().formats() for n in (0, 2500, lines - 1))
+
+
+def test_every_kind_the_lexer_gives_a_span_for_has_its_format_and_the_highlighter_no_pattern(qapp) -> None:
+    import inspect
+
+    import app.editor.highlighter as module
+
+    highlighter, _ = _ranges("G00")
+    assert {kind for kind in TokenKind if highlighter.format_of(kind) is not None} == SPAN_KINDS
+    assert "re.compile" not in inspect.getsource(module)  # the lexer's spans are its only source

@@ -1,14 +1,14 @@
-"""The highlighter's fast ways to a line's coloured spans give what the lexer's tokens give."""
+"""The lexer's fast ways to a line's token spans give what its tokens give."""
 
 from __future__ import annotations
 
 import random
 from pathlib import Path
 
-from app.editor.spans import lexed_spans, styled_spans
+from app.program.lexer_spans import line_spans, token_spans
 from app.program.tokens import TokenKind
 
-DATA = Path(__file__).resolve().parents[1] / "program" / "data"
+DATA = Path(__file__).resolve().parent / "data"
 FRAGMENTS = (
     "G00", "G08", "g06", " ", "  ", "\t", "J1", "J7", "=", "-", "+", "5", "12.5", ".5", "V1", "#3", "#-2",
     "P1.1", "X", "Y1", "X3", "T", "//c", ":", "LAB", "LAB:", "*", "/", "3H", "10H", "'", ",", ">=", "<",
@@ -17,26 +17,26 @@ FRAGMENTS = (
 )  # fmt: skip
 
 
-def test_the_vendor_examples_and_random_lines_colour_as_the_lexer_reads_them() -> None:
+def test_the_vendor_examples_and_random_lines_give_the_spans_of_the_lexers_tokens() -> None:
     lines = [line for path in sorted(DATA.glob("*.txt")) for line in path.read_text("utf-8").splitlines()]
     rng = random.Random(20180521)
     lines += ["".join(rng.choice(FRAGMENTS) for _ in range(rng.randint(1, 10))) for _ in range(20000)]
     words: dict[str, TokenKind] = {}
-    assert [styled_spans(line, words) for line in lines] == [lexed_spans(line) for line in lines]
+    assert [line_spans(line, words) for line in lines] == [token_spans(line) for line in lines]
 
 
 def test_the_commonest_shapes_take_the_shortcut() -> None:
-    assert styled_spans("G00 J1=10 J3=-90.5") == [
+    assert line_spans("G00 J1=10 J3=-90.5") == [
         (0, 3, TokenKind.INSTRUCTION),
         (4, 6, TokenKind.AXIS),
         (7, 9, TokenKind.NUMBER),
         (10, 12, TokenKind.AXIS),
         (13, 18, TokenKind.NUMBER),  # the sign with its number
     ]
-    assert styled_spans("G06 O=P3.1") == [
+    assert line_spans("G06 O=P3.1") == [
         (0, 3, TokenKind.INSTRUCTION),
         (4, 5, TokenKind.AXIS),
         (6, 10, TokenKind.PORT),
     ]
-    assert styled_spans("G08 V0-3") == lexed_spans("G08 V0-3")  # a subtraction: the 3 has no sign
-    assert styled_spans("G08 V0-3")[-1] == (7, 8, TokenKind.NUMBER)
+    assert line_spans("G08 V0-3") == token_spans("G08 V0-3")  # a subtraction: the 3 has no sign
+    assert line_spans("G08 V0-3")[-1] == (7, 8, TokenKind.NUMBER)

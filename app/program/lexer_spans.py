@@ -1,6 +1,6 @@
-"""The coloured spans of a line, as the lexer's tokens give them, found faster than by lexing the line.
+"""The spans of a line's tokens (where each starts and ends, and its kind), as `lex_line` gives them, faster.
 
-Colouring needs only where each styled token starts and ends and its kind, not its value. Three ways, the
+A highlighter needs only the spans of the tokens it colours, not their values. Three ways, the
 first that applies: the commonest shapes (an instruction with `KEY=value` targets, a comment line, a label)
 by one regex match and string slicing; any other ASCII line without the lexer's context rules (AJMP/ACALL,
 COM2, ENC…, `?`) by the lexer's own regex with the sign rule; the rest by the lexer itself. The tests hold
@@ -15,7 +15,8 @@ from app.program.tokens import TokenKind
 
 Span = tuple[int, int, TokenKind]  # start, end (exclusive), kind
 
-STYLED = frozenset(
+# The kinds a span is given for: what a reader tells apart (no blanks, names, `=`, operators, commas).
+SPAN_KINDS = frozenset(
     {
         TokenKind.INSTRUCTION,
         TokenKind.KEYWORD,
@@ -50,13 +51,14 @@ _LABEL = re.compile(r"(G[0-9]+) [A-Za-z_][A-Za-z0-9_]*:")
 _CONTEXT = ("AJMP", "ACALL", "COM2", "ENC")  # words after which the lexer reads the rest otherwise
 
 
-def lexed_spans(text: str) -> list[Span]:
-    """The spans from the lexer's tokens: what the other ways must give."""
-    return [(t.start, t.end, t.kind) for t in lex_line(text) if t.kind in STYLED]
+def token_spans(text: str) -> list[Span]:
+    """The spans of the lexer's tokens of SPAN_KINDS: what `line_spans` must give."""
+    return [(t.start, t.end, t.kind) for t in lex_line(text) if t.kind in SPAN_KINDS]
 
 
-def styled_spans(text: str, words: dict[str, TokenKind] | None = None) -> list[Span]:
-    """The styled tokens of a line; `words` caches the kind of each word (a dict the caller keeps)."""
+def line_spans(text: str, words: dict[str, TokenKind] | None = None) -> list[Span]:
+    """The spans of a line's tokens of SPAN_KINDS; `words` caches the kind of each word (a dict the caller
+    keeps)."""
     if _TARGETS.fullmatch(text) is not None:
         return _target_spans(text)
     if text.startswith("//"):
@@ -68,7 +70,7 @@ def styled_spans(text: str, words: dict[str, TokenKind] | None = None) -> list[S
         upper = text.upper()
         if not any(word in upper for word in _CONTEXT):
             return _scanned_spans(text, {} if words is None else words)
-    return lexed_spans(text)
+    return token_spans(text)
 
 
 def _target_spans(text: str) -> list[Span]:
