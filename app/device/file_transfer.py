@@ -265,8 +265,10 @@ def file_mode(session: Session, job: Job, *, restore_mode: bool = True, leave: b
     `restore_mode`, else idle; `leave=False` stays in file mode. Yields the mode found. Refused at once
     (JobFailed) in run or homing mode: entering file mode would stop the program."""
     before = _mode_before(session, job)
-    change_mode(session, job, Mode.FILE)
     try:
+        # Inside: a cancel or a stop while 0x11 waits for its confirmation leaves the controller in file
+        # mode, which the way out leaves (nothing is sent where the session knows another mode).
+        change_mode(session, job, Mode.FILE)
         yield before
     finally:
         if leave:

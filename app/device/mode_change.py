@@ -41,10 +41,7 @@ def change_mode(session: Session, job: Job, target: Mode) -> Mode:
     if target is Mode.FILE:
         session.suspend_polling(job)
         try:  # polling resumes also where the job is cancelled or fails here
-            _send_mode_byte(job, link, ControlByte.FILE)
-            if session.ask_mode(job, _FILE_SILENCE_S) is not None:  # file mode is silent to 0x05
-                raise JobFailed(Text("the controller did not enter file mode", "控制器没有进入文件模式"))
-            session.note_mode(Mode.FILE)
+            _enter_file_mode(session, job, link)
         finally:
             session.resume_polling()
         return Mode.FILE
@@ -60,6 +57,23 @@ def change_mode(session: Session, job: Job, target: Mode) -> Mode:
             )
         )
     return reached
+
+
+def _enter_file_mode(session: Session, job: Job, link: Link) -> None:
+    """0x11, confirmed by silence to 0x05. The session counts file mode from the moment 0x11 may be on its
+    way: a cancel or an emergency stop during the silence (0x05 is not answered there) must find file mode
+    noted, so that the stop sends no `0` (a header byte there) and the job's way out sends 0x10 (a mode
+    report that does come puts the session right)."""
+    job.check_cancelled()
+    session.note_mode(Mode.FILE)
+    try:
+        _send_mode_byte(job, link, ControlByte.FILE)
+        answer = session.ask_mode(job, _FILE_SILENCE_S)
+    finally:
+        if session.mode is Mode.FILE:
+            session.note_mode(Mode.FILE)  # the 0x05 that file mode left unanswered is answered by nobody
+    if answer is not None:  # file mode is silent to 0x05
+        raise JobFailed(Text("the controller did not enter file mode", "控制器没有进入文件模式"))
 
 
 def _leave(session: Session, job: Job, current: Mode) -> None:
