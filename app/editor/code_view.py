@@ -14,10 +14,11 @@ from PySide6.QtGui import (
     QPaintEvent,
     QTextCharFormat,
     QTextCursor,
+    QTextDocument,
     QTextFormat,
     QWheelEvent,
 )
-from PySide6.QtWidgets import QInputDialog, QPlainTextEdit, QTextEdit, QWidget
+from PySide6.QtWidgets import QInputDialog, QPlainTextDocumentLayout, QPlainTextEdit, QTextEdit, QWidget
 
 from app.editor.columns import utf16_positions
 from app.findings import Finding, Severity
@@ -33,6 +34,18 @@ _RUN_LINE = QColor("#c8e6c9")  # the line a running program executes (run monito
 _MARK = {Severity.ERROR: QColor("#d32f2f"), Severity.WARNING: QColor("#f9a825")}
 _GUTTER_PAD = 4  # px either side of the numbers
 _MARK_WIDTH = 4  # px: the coloured bar of a line with findings
+
+
+class _DocumentLayout(QPlainTextDocumentLayout):
+    """Qt's plain-text layout, repainting only the line where a change stays within one line."""
+
+    def documentChanged(self, position: int, removed: int, added: int) -> None:
+        # This Qt takes a change to reach `removed + added` characters from its start. A key typed in a
+        # coloured line is merged with the highlighter's recolouring of that line (removed and added both
+        # about its length), so the change seemed to reach into the next lines and the whole view was
+        # repainted on every key (~10 ms). What the text now holds is `added` characters from `position`,
+        # as later Qt counts it; a change in the number of lines is told apart by Qt all the same.
+        super().documentChanged(position, 0, max(1, added))
 
 
 class _Gutter(QWidget):
@@ -56,6 +69,9 @@ class CodeView(QPlainTextEdit):
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
+        document = QTextDocument(self)
+        document.setDocumentLayout(_DocumentLayout(document))
+        self.setDocument(document)
         self.setFont(QFontDatabase.systemFont(QFontDatabase.SystemFont.FixedFont))
         self.setLineWrapMode(QPlainTextEdit.LineWrapMode.NoWrap)
         self._zoom = 0
@@ -291,6 +307,14 @@ class CodeView(QPlainTextEdit):
         first = self.firstVisibleBlock().blockNumber()
         if not first <= number < first + shown:
             bar.setValue(max(0, number - shown // 2))
+
+    @Slot(int, int)
+    def repaint_blocks(self, first: int, last: int) -> None:
+        """Repaint where 0-based blocks `first` … `last` are in view (coloured without a repaint)."""
+        top = self.firstVisibleBlock().blockNumber()
+        shown = self.viewport().height() // max(1, self.fontMetrics().height()) + 1
+        if first <= top + shown and last >= top:
+            self.viewport().update()
 
     # --- the gutter ---------------------------------------------------------------------------------
 

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import replace
 
-from PySide6.QtCore import Signal, Slot
+from PySide6.QtCore import QEvent, QObject, QTimer, Signal, Slot
 from PySide6.QtGui import QTextCursor
 from PySide6.QtWidgets import QVBoxLayout, QWidget
 
@@ -19,7 +19,10 @@ from app.findings import Finding, Fix
 from app.program.fixes import apply_fixes
 from app.robot.params.model import RobotParameters
 
-PROGRESSIVE_FROM_LINES = 3000  # below, colouring the whole text at once takes a few hundred ms at most
+PROGRESSIVE_FROM_LINES = 3000  # below, colouring the whole text at once takes 60 ms at most
+# The pass starts after the first screen is painted (it would hold that paint up by a slice), or after
+# this long where the editor is not shown (a tab behind another).
+PASS_WAITS_FOR_PAINT_MS = 300
 
 
 class ProgramEditor(QWidget):
@@ -34,6 +37,8 @@ class ProgramEditor(QWidget):
         self.live_check = LiveCheck(self.view.document(), self, debounce_ms)
         self.live_check.checked.connect(self._on_checked)
         self.highlighter.finished.connect(self.live_check.release)
+        self.highlighter.coloured.connect(self.view.repaint_blocks)
+        self._first_paint = _FirstPaint(self.view.viewport(), self.highlighter.start_pass)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(self.view)
@@ -51,10 +56,16 @@ class ProgramEditor(QWidget):
     def set_text(self, text: str) -> None:
         """A new text (undo history cleared). A long one is coloured first screen first, the rest
         progressively: slower in all (each slice costs a turn of the event loop) but never a frozen window."""
-        if text.count("\n") >= PROGRESSIVE_FROM_LINES:
-            self.highlighter.highlight_progressively()
+        progressive = text.count("\n") >= PROGRESSIVE_FROM_LINES
+        if progressive:
             self.live_check.hold()  # the first check after the colouring: both need the interpreter
-        self.view.setPlainText(text)
+        with self.highlighter.detached():
+            self.view.setPlainText(text)
+        if progressive:
+            self.highlighter.colour_new_text(start_pass=False)
+            self._first_paint.arm(PASS_WAITS_FOR_PAINT_MS)
+        else:
+            self.highlighter.colour_new_text(None)
 
     def text(self) -> str:
         return self.view.toPlainText()
@@ -96,3 +107,33 @@ class ProgramEditor(QWidget):
     def _on_checked(self, result: CheckResult) -> None:
         self.view.show_findings(result.findings)
         self.findings_changed.emit(result.findings)
+
+
+class _FirstPaint(QObject):
+    """Calls `then` once after the next paint of `widget` (or after a timeout, whichever comes first)."""
+
+    def __init__(self, widget: QWidget, then: Callable[[], None]) -> None:
+        super().__init__(widget)
+        self._widget = widget
+        self._timer = QTimer(self)
+        self._timer.setSingleShot(True)
+        self._timer.timeout.connect(self._fire)
+        self._then = QTimer(self)  # after the paint, at the next turn of the event loop
+        self._then.setSingleShot(True)
+        self._then.setInterval(0)
+        self._then.timeout.connect(then)
+
+    def arm(self, timeout_ms: int) -> None:
+        self._widget.installEventFilter(self)
+        self._timer.start(timeout_ms)
+
+    def eventFilter(self, watched: QObject, event: QEvent) -> bool:
+        if event.type() == QEvent.Type.Paint:
+            self._fire()
+        return False
+
+    @Slot()
+    def _fire(self) -> None:
+        self._widget.removeEventFilter(self)
+        self._timer.stop()
+        self._then.start()
