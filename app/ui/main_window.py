@@ -69,7 +69,11 @@ class MainWindow(QMainWindow):
         recent = RecentFiles(lambda: context.settings.get(keys.RECENT_FILES),
                              lambda paths: context.settings.set(keys.RECENT_FILES, paths))  # fmt: skip
         self.documents = DocumentTabs(recent, central)
-        self.documents.find_closes_on_escape = lambda: not context.session.state.is_open
+        # Esc closes a find bar only where it cannot be needed to stop the arm: no controller, or one known
+        # to be idle (nothing moves in idle mode); in any other mode, or one not known, Esc stops.
+        self.documents.find_closes_on_escape = lambda: (
+            not context.session.state.is_open or context.session.mode is Mode.IDLE
+        )
         self.documents.set_parameters(context.robot.parameters)
         self.documents.new_document()
         self.documents.drops.watch(self)  # files dropped anywhere on the window open

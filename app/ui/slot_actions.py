@@ -14,7 +14,7 @@ from app.device.events import StateChanged
 from app.device.protocol import Slot as ControllerSlot
 from app.device.protocol import SlotKind
 from app.device.slot_records import SlotRecords
-from app.editor.documents import DocumentTabs
+from app.editor.documents import DocumentTabs, ProgramDocument
 from app.ui.backup_dialog import BackupDialog, RestoreDialog
 from app.ui.context import StudioContext
 from app.ui.read_slot import ReadSlotDialog, SlotRead, SlotReader
@@ -108,7 +108,7 @@ class SlotActions(QObject):
         if self.upload_dialog is not None:
             self.upload_dialog.deleteLater()  # closed: detached from its editor, nothing more to show
         dialog = UploadDialog(self._context, document.editor, target, name, self._window)
-        dialog.uploaded.connect(lambda done, path=document.path: self._on_uploaded(done, path))
+        dialog.uploaded.connect(lambda done, doc=document: self._on_uploaded(done, doc))
         self.upload_dialog = dialog
         dialog.open()
         return dialog
@@ -117,9 +117,13 @@ class SlotActions(QObject):
     def upload_to(self, slot: ControllerSlot) -> None:
         self.upload_current(slot)
 
-    def _on_uploaded(self, done: Uploaded, path: Path | None) -> None:
-        self.records.note_written(done.slot, done.name, done.body, path)
+    def _on_uploaded(self, done: Uploaded, document: ProgramDocument) -> None:
+        self.records.note_written(done.slot, done.name, done.body, document.path)
         self.manager.note_written(done.slot, done.body)
+        # The tab now holds that slot's program: the run monitor follows it when that slot runs, and the
+        # next upload and the saved header name it. (The tab may have been closed meanwhile.)
+        if document in self._documents.documents():
+            document.set_slot(done.slot.wire_name.upper(), done.name)
 
     # --- read -----------------------------------------------------------------------------------
     @Slot()

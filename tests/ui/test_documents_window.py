@@ -104,3 +104,30 @@ def test_a_new_or_opened_tab_takes_the_keyboard_from_the_console(qtbot, window: 
 
 def _typing_goes_to(widget) -> bool:
     return QApplication.focusWidget() is widget
+
+
+def test_esc_closes_the_find_bar_only_while_the_controller_is_known_idle(qtbot, window, tmp_path) -> None:
+    from PySide6.QtTest import QTest
+    from studio_fixtures import connect_sim
+
+    from app.device.messages import Mode
+
+    connect_sim(qtbot, window, tmp_path)
+    stops: list[str] = []
+    window.device_panel.estop_sent.connect(stops.append)
+    editor = window.documents.current_editor()
+    bar = editor.find_bar
+    window.activateWindow()
+    qtbot.waitUntil(window.isActiveWindow, timeout=3000)
+    bar.open_find()
+    bar.find_field.setFocus()
+    qtbot.waitUntil(bar.find_field.hasFocus, timeout=3000)
+    QTest.keyClick(bar.find_field, Qt.Key.Key_Escape)
+    assert stops == [] and not bar.isVisible()  # idle: nothing moves, Esc closes the search
+    assert window.context.session.set_mode(Mode.DEBUG).result(10) is Mode.DEBUG
+    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.DEBUG).isChecked(), timeout=3000)
+    bar.open_find()
+    bar.find_field.setFocus()
+    qtbot.waitUntil(bar.find_field.hasFocus, timeout=3000)
+    QTest.keyClick(bar.find_field, Qt.Key.Key_Escape)
+    assert len(stops) == 1 and bar.isVisible()  # debug mode: the arm may move, Esc is the stop

@@ -75,6 +75,10 @@ def test_upload_from_the_current_tab_is_recorded_and_shown_in_the_slot_manager(
     assert manager.cell(Slot.run(6), manager.NAME) == "mine"
     assert manager.cell(Slot.run(6), manager.SIZE) == str(len(body))
     assert manager.cell(Slot.run(6), manager.LAST).startswith("written ")
+    # The tab now holds T_6's program: the run monitor follows it when T_6 runs, the next upload names it.
+    document = studio.documents.current_document()
+    assert (document.slot, document.name) == ("T_6", "mine")
+    assert studio.documents.document_for_slot("T_6") is document
 
 
 def test_a_slot_is_read_into_a_new_tab(qtbot, studio, tmp_path) -> None:
