@@ -56,7 +56,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         "upload",
         help="upload a program to a controller slot, verified by read-back",
         description="Upload FILE to a slot (a FILE=/WR= header in it is stripped; its length is computed), "
-        "then read it back and compare byte for byte. The program is checked first: errors refuse it.",
+        "then read it back and compare byte for byte. The program is checked first, against the "
+        "controller's own parameter file (or --params): errors refuse it.",
         epilog=EXIT_HELP,
         formatter_class=formatter,
     )
@@ -65,6 +66,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     upload.add_argument("--slot", required=True, help="T_0 … T_120, ST (= T_0) or oq")
     upload.add_argument("--name", help="the file name line (default: the header's, else the file's stem)")
     upload.add_argument("--force", action="store_true", help="upload even where the checker reports errors")
+    upload.add_argument(
+        "--params",
+        metavar="INI",
+        help="check soft limits and reach against this Parameter.ini (default: the controller's own, read "
+        "once connected)",
+    )
     upload.set_defaults(run=run_upload)
 
     read = sub.add_parser(
@@ -253,37 +260,52 @@ def _slot(text: str) -> Slot:
 
 # --- upload -------------------------------------------------------------------------------------
 def run_upload(args: argparse.Namespace) -> int:
+    from app.device.upload_checks import UploadRefused, load_parameter_file, refuse_unsendable
+
     lang = _lang(args)
+    started = time.monotonic()
     try:
         slot, name, text = _upload_source(args)
+        refuse_unsendable(slot, name, text, args.encoding)
+        given = load_parameter_file(args.params) if args.params else None
+    except UploadRefused as refused:
+        return _early(args, "upload", _Failure(EXIT_USAGE, refused.text), lang, started)
     except _Failure as failure:
-        return _early(args, "upload", failure, lang)
-    findings = _check(text, args.encoding)
-    errors = [f for f in findings if f.is_error]
-    if errors and not args.force:
-        for finding in errors:
-            print(finding.format(args.file, lang), file=sys.stderr)
-        failure = _Failure(
-            EXIT_CHECK_ERRORS,
-            Text(
-                f"{args.file} has {len(errors)} error(s): not uploaded (--force uploads it anyway)",
-                f"{args.file} 有 {len(errors)} 个错误：未上传（--force 可强制上传）",
-            ),
-        )
-        failure.extra = {"findings": [f.to_json(args.file, lang) for f in errors]}  # type: ignore[attr-defined]
-        return _early(args, "upload", failure, lang)
+        return _early(args, "upload", failure, lang, started)
 
     def body(session: Any, run: _Run) -> dict[str, Any]:
         from app.device import protocol
         from app.device.file_transfer import upload
         from app.device.slot_records import content_hash
+        from app.device.upload_checks import NO_LIMITS_CHECKED, check_program, controller_parameters
 
-        try:
-            data = protocol.upload_body(text, session.encoding)
-            job = upload(session, slot, name, text)
-        except ValueError as exc:  # a character the wire encoding lacks, a 0x18 in the body
-            raise _Failure(EXIT_USAGE, Text(str(exc), str(exc))) from exc
-        result = _outcome(job)
+        # Checked once connected: the limits are those of the parameter file the controller holds.
+        params, source = given, args.params
+        if params is None:
+            params, warning = controller_parameters(session, _JOB_TIMEOUT_S)
+            source = "controller" if params is not None else None
+            if warning is not None:
+                print(f"upload: {warning.pick(run.lang)}", file=sys.stderr)
+        checked: dict[str, Any] = {"parameters": source}
+        if params is None:
+            checked["parameters_warning"] = NO_LIMITS_CHECKED.pick(run.lang)
+        findings = check_program(text, session.encoding, params)
+        errors = [f for f in findings if f.is_error]
+        if errors and not args.force:
+            for finding in errors:
+                print(finding.format(args.file, run.lang), file=sys.stderr)
+            failure = _Failure(
+                EXIT_CHECK_ERRORS,
+                Text(
+                    f"{args.file} has {len(errors)} error(s): not uploaded (--force uploads it anyway)",
+                    f"{args.file} 有 {len(errors)} 个错误：未上传（--force 可强制上传）",
+                ),
+            )
+            listed = [f.to_json(args.file, run.lang) for f in errors]
+            failure.extra = {"findings": listed, **checked}  # type: ignore[attr-defined]
+            raise failure
+        data = protocol.upload_body(text, session.encoding)  # sendable: refuse_unsendable said so
+        result = _outcome(upload(session, slot, name, text))
         return {
             "slot": slot.wire_name,
             "name": name,
@@ -291,6 +313,7 @@ def run_upload(args: argparse.Namespace) -> int:
             "sha256": content_hash(data),
             "verified": bool(result.verified),
             "warnings": len(findings) - len(errors),
+            **checked,
         }
 
     return _main(args, "upload", body)
@@ -321,18 +344,12 @@ def _upload_source(args: argparse.Namespace) -> tuple[Slot, str, str]:
     return slot, name, loaded.text
 
 
-def _check(text: str, encoding: str) -> list[Any]:
-    from app.program.checker import check
-    from app.program.parser import parse_program
-
-    return check(parse_program(text), encoding=encoding)
-
-
-def _early(args: argparse.Namespace, command: str, failure: _Failure, lang: str) -> int:
+def _early(args: argparse.Namespace, command: str, failure: _Failure, lang: str, started: float) -> int:
     """A failure found before any port was opened."""
     if args.json:
         out = {"result": "error", "command": command, "exit": failure.code, "error": failure.text.pick(lang)}
         out.update(getattr(failure, "extra", {}))
+        out["seconds"] = round(time.monotonic() - started, 3)
         print(json_text(out))
     else:
         print(f"{command}: {failure.text.pick(lang)}", file=sys.stderr)
@@ -342,14 +359,16 @@ def _early(args: argparse.Namespace, command: str, failure: _Failure, lang: str)
 # --- read ---------------------------------------------------------------------------------------
 def run_read(args: argparse.Namespace) -> int:
     lang = _lang(args)
+    started = time.monotonic()
     try:
         slot = _slot(args.slot)
     except _Failure as failure:
-        return _early(args, "read", failure, lang)
+        return _early(args, "read", failure, lang, started)
 
     def body(session: Any, run: _Run) -> dict[str, Any]:
         from app.device.file_transfer import read_back
         from app.device.slot_records import content_hash
+        from app.robot.params.atomic_file import write_atomic
 
         n = (
             conventions.PARAMETER_READ_MAX_BYTES
@@ -360,7 +379,7 @@ def run_read(args: argparse.Namespace) -> int:
         out: dict[str, Any] = {"slot": slot.wire_name, "bytes": len(data), "sha256": content_hash(data)}
         if args.out:
             try:
-                Path(args.out).write_bytes(data)
+                write_atomic(args.out, data)  # never half a file; the one it replaces kept as .bak
             except OSError as exc:
                 reason = exc.strerror or str(exc)
                 raise _Failure(
@@ -441,6 +460,7 @@ def run_restore(args: argparse.Namespace) -> int:
     from app.device.backup import BackupError, load_backup
 
     lang = _lang(args)
+    started = time.monotonic()
     try:
         loaded = load_backup(Path(args.folder))
         only = [_slot(s) for s in args.only.split(",") if s.strip()] if args.only else None
@@ -455,9 +475,9 @@ def run_restore(args: argparse.Namespace) -> int:
                     ),
                 )
     except BackupError as exc:
-        return _early(args, "restore", _Failure(EXIT_USAGE, exc.text), lang)
+        return _early(args, "restore", _Failure(EXIT_USAGE, exc.text), lang, started)
     except _Failure as failure:
-        return _early(args, "restore", failure, lang)
+        return _early(args, "restore", failure, lang, started)
 
     def body(session: Any, run: _Run) -> dict[str, Any]:
         from app.device.backup import restore, restore_plan
@@ -468,7 +488,10 @@ def run_restore(args: argparse.Namespace) -> int:
         plan = {item.slot: item for item in restore_plan(loaded, current, session.encoding)}
         # Without --only, what is already the same is left alone; --only writes what it names.
         todo = wanted if only is not None else [s for s in wanted if plan[s].changed]
-        entries = [{"slot": s.wire_name, "changed": plan[s].changed, "written": False} for s in wanted]
+        entries = [
+            {"slot": s.wire_name, "changed": plan[s].changed, "written": False, "verified": False}
+            for s in wanted
+        ]
         if todo and not args.yes and not _confirmed(todo, plan, run.lang):
             failure = _Failure(
                 EXIT_NOT_CONFIRMED,

@@ -50,6 +50,7 @@ def test_upload_then_read_round_trip_for_a_program(tmp_path, capsys) -> None:
         "sha256": content_hash(body),
         "verified": True,
         "warnings": 0,
+        "parameters": "controller",  # checked against the controller's own parameter file
         "seconds": result["seconds"],
     }
     # A second run, a second session: the same slots (the simulator's state folder).
@@ -124,7 +125,9 @@ def test_backup_then_restore_through_the_command_line(tmp_path, capsys) -> None:
     for slot in ("T_1", "T_3"):
         assert _run(capsys, "upload", str(tmp_path / f"{slot}.txt"), "--port", url, "--slot", slot)[0] == 0
     code, out, _ = _run(capsys, "restore", folder, "--port", url, "--json")  # no --yes, no terminal
-    assert code == EXIT_NOT_CONFIRMED and "--yes" in json.loads(out)["error"]
+    refused = json.loads(out)
+    assert code == EXIT_NOT_CONFIRMED and "--yes" in refused["error"]
+    assert refused["slots"] and all(not e["written"] and not e["verified"] for e in refused["slots"])
     code, out, _ = _run(capsys, "restore", folder, "--port", url, "--only", "T_1", "--yes", "--json")
     result = json.loads(out)
     assert code == EXIT_OK and result["written"] == ["T_1"]
