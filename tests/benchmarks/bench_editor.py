@@ -9,7 +9,7 @@ import time
 
 from bench_program import taught_program
 from harness import benchmark
-from PySide6.QtCore import QEventLoop, Qt, QTimer
+from PySide6.QtCore import QEvent, QEventLoop, QObject, Qt, QTimer
 from PySide6.QtGui import QTextCursor
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication
@@ -46,12 +46,27 @@ def _wait(predicate, timeout_s: float = 30.0) -> None:
         QTest.qWait(5)
 
 
+class _Painted(QObject):
+    """Notes that a widget got a paint event (the paint is done when the event loop turn ends)."""
+
+    def __init__(self, widget) -> None:
+        super().__init__(widget)
+        self.painted = False
+        widget.installEventFilter(self)
+
+    def eventFilter(self, watched, event) -> bool:
+        if event.type() == QEvent.Type.Paint:
+            self.painted = True
+        return False
+
+
 def _open(text: str) -> tuple[ProgramEditor, float, float]:
     """A shown editor with `text`; the milliseconds from the call to the first screen painted coloured, and
     to every line coloured."""
     t0 = time.perf_counter()
     editor = ProgramEditor()
     editor.resize(900, 700)
+    painted = _Painted(editor.view.viewport())
     editor.set_text(text)
     editor.show()
     document = editor.view.document()
@@ -61,12 +76,13 @@ def _open(text: str) -> tuple[ProgramEditor, float, float]:
         last = last.previous()
     deadline = time.monotonic() + 30
     first_ms = None
-    # The highlighter colours the first screen at the first turn of the event loop, the rest in slices.
+    # The first screen is coloured with the text and painted at the first turns of the event loop; the rest
+    # is coloured in slices after that paint. The first screen counts once a turn that painted it ends.
     while not last.layout().formats():
         if time.monotonic() > deadline:
             raise RuntimeError("the last line was never highlighted")
         QApplication.processEvents(QEventLoop.ProcessEventsFlag.AllEvents, 5)
-        if first_ms is None and first.layout().formats():
+        if first_ms is None and painted.painted and first.layout().formats():
             first_ms = (time.perf_counter() - t0) * 1000
     total_ms = (time.perf_counter() - t0) * 1000
     return editor, first_ms if first_ms is not None else total_ms, total_ms
