@@ -119,7 +119,7 @@ class Autosave(QObject):
                     self.failed.emit(
                         self.tr("Autosave failed ({error}): save your programs yourself.").format(error=error)
                     )
-                return
+                continue  # the other buffers may still be written (one file's trouble is not the folder's)
             self._failing = False
             self._written[document.key] = revision
 

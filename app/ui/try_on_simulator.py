@@ -97,7 +97,8 @@ class TryOnSimulator(QDialog):
         self.setObjectName("try_on_simulator")
         self.setWindowTitle(self.tr("Try on simulator"))
         self._context = context
-        self._editor = editor
+        self._editor: ProgramEditor | None = editor
+        editor.destroyed.connect(self._on_editor_gone)  # its tab closed: nothing more to run from here
         self._stage = _Stage.READY
         self._session: Session | None = None
         self._bridge: SessionBridge | None = None
@@ -175,7 +176,7 @@ class TryOnSimulator(QDialog):
     # --- the trial --------------------------------------------------------------------------------
     @Slot()
     def run(self) -> None:
-        if self._stage is not _Stage.READY:
+        if self._stage is not _Stage.READY or self._editor is None:
             return
         params = self._context.robot.parameters
         body = trial_body(self._editor.text())
@@ -390,9 +391,16 @@ class TryOnSimulator(QDialog):
             # The simulator's lock is held at most one short advance (PacedTicker.MAX_STEP_S of ticks).
             self._controller.set_input(index, button.isChecked())
 
+    @Slot()
+    def _on_editor_gone(self) -> None:
+        self._editor = None
+        self.stop()
+        self._say(self.tr("The program's tab was closed: open it again and try it from there."))
+        self._refresh()
+
     def _refresh(self) -> None:
         active = self._stage is not _Stage.READY
-        self.run_button.setEnabled(not active)
+        self.run_button.setEnabled(not active and self._editor is not None)
         self.stop_button.setEnabled(self._stage in (_Stage.STARTING, _Stage.RUNNING))
         self.continue_button.setEnabled(self._stage is _Stage.RUNNING)
 

@@ -8,6 +8,7 @@ from collections.abc import Iterator
 
 import pytest
 from motion_fixtures import MotionStudio, open_studio
+from PySide6.QtWidgets import QWidget
 
 from app.device.messages import Mode
 from app.editor.program_editor import ProgramEditor
@@ -120,3 +121,22 @@ def test_closing_the_panel_mid_run_stops_the_private_controller(qtbot, trial) ->
     assert trial.panel.controller is None
     assert trial.panel.summary is not None and trial.panel.summary.stopped
     assert "sim-paced-ticker" not in _threads()
+
+
+def test_closing_the_programs_tab_stops_the_trial_and_run_is_no_longer_offered(qtbot, trial) -> None:
+    tab = QWidget()  # the tab widget that owns the editor, as DocumentTabs does
+    qtbot.addWidget(tab)
+    editor = ProgramEditor(tab)
+    editor.set_text("G08 AGAIN:\nG06 T=100\nG08 AJMP AGAIN\n")
+    panel = TryOnSimulator(trial.studio.context, editor)
+    qtbot.addWidget(panel)
+    panel.speed.setCurrentIndex(SPEEDS.index(50.0))
+    panel.run_button.click()
+    qtbot.waitUntil(lambda: panel.controller is not None and panel.stop_button.isEnabled(), timeout=10_000)
+    editor.deleteLater()  # its tab closed
+    qtbot.waitUntil(lambda: panel.summary is not None, timeout=15_000)
+    assert panel.summary.stopped
+    assert not panel.run_button.isEnabled()
+    panel.run()  # a click that was already on its way: nothing happens, nothing raises
+    assert panel.controller is None
+    panel.close()
