@@ -2,15 +2,15 @@
 
 A highlighter needs only the spans of the tokens it colours, not their values. Three ways, the
 first that applies: the commonest shapes (an instruction with `KEY=value` targets, a comment line, a label)
-by one regex match and string slicing; any other ASCII line without the lexer's context rules (AJMP/ACALL,
-COM2, ENC…, `?`) by the lexer's own regex with the sign rule; the rest by the lexer itself. The tests hold
+by one regex match and string slicing; any other ASCII line without the lexer's context rules (COM2,
+ENC…, `?`) by the lexer's own regex with its sign and label rules; the rest by the lexer. The tests hold
 all three to the lexer's tokens."""
 
 from __future__ import annotations
 
 import re
 
-from app.program.lexer import _OPERAND_KINDS, _PATTERN, classify_word, lex_line
+from app.program.lexer import _LABEL_CALLERS, _OPERAND_KINDS, _PATTERN, classify_word, lex_line
 from app.program.tokens import TokenKind
 
 Span = tuple[int, int, TokenKind]  # start, end (exclusive), kind
@@ -41,6 +41,8 @@ _NUMBER = TokenKind.NUMBER
 _PORT = TokenKind.PORT
 _COMMENT = TokenKind.COMMENT
 _LABEL_DEF = TokenKind.LABEL_DEF
+_LABEL_REF = TokenKind.LABEL_REF
+_KEYWORD = TokenKind.KEYWORD
 _ERROR = TokenKind.ERROR
 _OPERATOR = TokenKind.OPERATOR
 _NAME = TokenKind.NAME
@@ -48,7 +50,7 @@ _NAME = TokenKind.NAME
 # (J0 … J99, X Y Z A B C D T I O), plain numbers (a sign right after `=` is theirs) or ports.
 _TARGETS = re.compile(r"G[0-9]+(?: (?:J[0-9]+|[XYZABCDTIO])=(?:-?[0-9]+(?:\.[0-9]+)?|P[0-9]+\.[0-9]+))+")
 _LABEL = re.compile(r"(G[0-9]+) [A-Za-z_][A-Za-z0-9_]*:")
-_CONTEXT = ("AJMP", "ACALL", "COM2", "ENC")  # words after which the lexer reads the rest otherwise
+_CONTEXT = ("COM2", "ENC")  # words after which the lexer reads the rest of the line as text
 
 
 def token_spans(text: str) -> list[Span]:
@@ -89,24 +91,29 @@ def _target_spans(text: str) -> list[Span]:
 
 
 def _scanned_spans(text: str, words: dict[str, TokenKind]) -> list[Span]:
-    """The lexer's regex over a line that needs none of its context rules but the sign of a number (a
-    `+` or `-` touching it and following no operand)."""
+    """The lexer's regex over a line that needs none of its context rules but two: the sign of a number (a
+    `+` or `-` touching it and following no operand), and the label named right after AJMP or ACALL."""
     spans: list[Span] = []
     append = spans.append
     last: TokenKind | None = None  # the kind of the token before, and of the one before that
     before: TokenKind | None = None
     sign_end = -1  # where a `+` or `-` just seen ends
+    caller = False  # the token before is AJMP or ACALL
     for m in _PATTERN.finditer(text):
         group = m.lastgroup
+        after_caller, caller = caller, False
         if group == "word" or group == "uword":
             start, end = m.span(group)
             word = m.group(group)
             if word[-1] == ":":
                 kind = _LABEL_DEF  # no `?` on the line: a label
+            elif after_caller:
+                kind = _LABEL_REF
             else:
                 kind = words.get(word)  # type: ignore[assignment]
                 if kind is None:
                     kind = words[word] = classify_word(word.upper())[0]
+                caller = kind is _KEYWORD and word.upper() in _LABEL_CALLERS
             if kind is not _NAME:
                 append((start, end, kind))
         elif group == "number":

@@ -40,3 +40,10 @@ def test_the_commonest_shapes_take_the_shortcut() -> None:
     ]
     assert line_spans("G08 V0-3") == token_spans("G08 V0-3")  # a subtraction: the 3 has no sign
     assert line_spans("G08 V0-3")[-1] == (7, 8, TokenKind.NUMBER)
+
+
+def test_the_word_after_ajmp_or_acall_is_a_label_without_the_lexer() -> None:
+    for line in ("G08 IF V1>=#5 ACALL ALARM", "G08 acall V1", "G08 AJMP -3 X", "G08 AJMP X:", "G08 ACALL+X"):
+        assert line_spans(line) == token_spans(line), line
+    assert line_spans("G08 IF V1>=#5 ACALL ALARM")[-1] == (20, 25, TokenKind.LABEL_REF)
+    assert line_spans("G08 acall V1")[-1] == (10, 12, TokenKind.LABEL_REF)  # a label, not a register
