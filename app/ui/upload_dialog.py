@@ -176,7 +176,7 @@ class UploadDialog(QDialog):
         if self._editor is None or not self._editor.live_check.current:
             return self.tr("Checking the program…")
         if self.errors() and not self.override.isChecked():
-            return self.tr("The checker reports {count} errors: fix them (see Problems), or tick the "
+            return self.tr("Errors the checker reports: {count}. Fix them (see Problems), or tick the "
                            "override.").format(count=self.errors())  # fmt: skip
         return ""
 
@@ -214,7 +214,7 @@ class UploadDialog(QDialog):
                 length=len(self._body), encoding=encoding.upper()))  # fmt: skip
         errors = self.errors()
         self.problems.setText(
-            self.tr("The checker reports {count} errors in this program.").format(count=errors) if errors
+            self.tr("Errors the checker reports in this program: {count}.").format(count=errors) if errors
             else self.tr("The checker reports no errors.")
         )  # fmt: skip
         self.problems.setStyleSheet("color: #c62828;" if errors else "")
@@ -248,7 +248,7 @@ class UploadDialog(QDialog):
     def _confirm_override(self, errors: int) -> None:
         box = QMessageBox(QMessageBox.Icon.Warning, self.tr("Upload with errors?"), "", parent=self)
         box.setObjectName("upload_override_confirmation")
-        box.setText(self.tr("The checker reports {count} errors in this program. The controller may stop "
+        box.setText(self.tr("Errors the checker reports in this program: {count}. The controller may stop "
                             "on them or move in a way you did not mean. Upload all the same?")
                     .format(count=errors))  # fmt: skip
         box.setStandardButtons(QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No)

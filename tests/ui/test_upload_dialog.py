@@ -65,9 +65,9 @@ def test_upload_is_refused_while_the_checker_reports_errors_unless_overridden(
 ) -> None:
     connect_sim(qtbot, window, tmp_path)
     dialog = _dialog(qtbot, window, WITH_ERROR, Slot.run(7))
-    assert dialog.problems.text() == "The checker reports 1 errors in this program."
+    assert dialog.problems.text() == "Errors the checker reports in this program: 1."
     assert not dialog.start_button.isEnabled()
-    assert "fix them" in dialog.start_button.toolTip()
+    assert "Fix them" in dialog.start_button.toolTip()
     assert dialog.override.isVisible()
     dialog.start_button.click()
     assert dialog.confirmation is None and not dialog.follower.running
