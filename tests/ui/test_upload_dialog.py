@@ -76,7 +76,7 @@ def test_upload_is_refused_while_the_checker_reports_errors_unless_overridden(
     assert dialog.start_button.isEnabled()
     dialog.start_button.click()
     box = dialog.confirmation
-    assert box is not None and "1 errors" in box.text()
+    assert box is not None and "in this program: 1." in box.text()
     box.button(QMessageBox.StandardButton.No).click()  # asked, and declined: nothing is sent
     qtbot.waitUntil(lambda: dialog.confirmation is None)
     assert not dialog.follower.running and _controller(window).slot("T_7") is None
