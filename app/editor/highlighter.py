@@ -74,7 +74,7 @@ class ProgramHighlighter(QSyntaxHighlighter):
     A new text is set `detached` and then coloured by `colour_new_text`: the first screen at once, the rest
     by a pass in slices of the event loop without holding up the window (a line costs about 20 µs).
 
-    The format runs of each text are kept (a few thousand lines' worth), so a block coloured again (an
+    The format ranges of each text are kept (CACHE_LINES texts' worth), so a block coloured again (an
     undo, a replace in many lines) costs only its setFormat calls."""
 
     finished = Signal()  # the progressive pass coloured its last line
@@ -84,7 +84,7 @@ class ProgramHighlighter(QSyntaxHighlighter):
         self._formats = token_formats()  # before the base class, which may highlight at once
         self._next: QTextCursor | None = None  # where the pass goes on: blocks from there wait for it
         self._slice_lines = 200
-        self._runs: dict[str, tuple[tuple[int, int, str], ...]] = {}  # by text: start, length, kind's value
+        self._lists: dict[str, list[QTextLayout.FormatRange]] = {}  # by text
         self._ranges: dict[tuple[int, int, str], QTextLayout.FormatRange] = {}  # made once for all lines
         self._words: dict[str, TokenKind] = {}  # the kind of each word seen
         self._by_value = {kind._value_: fmt for kind, fmt in self._formats.items()}
@@ -186,35 +186,31 @@ class ProgramHighlighter(QSyntaxHighlighter):
     def highlightBlock(self, text: str) -> None:
         if self._next is not None and self.currentBlock().position() >= self._next.position():
             return  # the progressive pass colours it in its turn
-        runs = self._runs.get(text)
-        if runs is None:
-            runs = self._format_runs(text)
         set_format = self.setFormat
-        formats = self._by_value
-        for start, length, kind in runs:
-            set_format(start, length, formats[kind])
+        for r in self._format_ranges(text):
+            set_format(r.start, r.length, r.format)
 
     def _format_ranges(self, text: str) -> list[QTextLayout.FormatRange]:
-        ranges = self._ranges
-        out = []
-        for run in self._runs.get(text) or self._format_runs(text):
-            r = ranges.get(run)
-            if r is None:
-                r = ranges[run] = QTextLayout.FormatRange()
-                r.start, r.length, r.format = run[0], run[1], self._by_value[run[2]]
-            out.append(r)
-        return out
-
-    def _format_runs(self, text: str) -> tuple[tuple[int, int, str], ...]:
-        """The styled tokens of a text: start and length in Qt's UTF-16 units, and the kind's value (a
-        TokenKind's hash is Python code, its value's is not)."""
+        """The format ranges of a text's spans, kept per text: start and length in Qt's UTF-16 units.
+        A range is made once for all lines (by start, end and the kind's value: a TokenKind's hash is
+        Python code, its value's is not)."""
+        out = self._lists.get(text)
+        if out is not None:
+            return out
         positions = utf16_positions(text)
-        spans = line_spans(text, self._words)
-        if positions is None:
-            runs = tuple([(start, end - start, kind._value_) for start, end, kind in spans])
-        else:
-            runs = tuple([(positions[s], positions[e] - positions[s], kind._value_) for s, e, kind in spans])
-        if len(self._runs) >= CACHE_LINES:
-            self._runs.clear()
-        self._runs[text] = runs
-        return runs
+        made = self._ranges
+        out = []
+        append = out.append
+        for start, end, kind in line_spans(text, self._words):
+            if positions is not None:
+                start, end = positions[start], positions[end]
+            key = (start, end, kind._value_)
+            r = made.get(key)
+            if r is None:
+                r = made[key] = QTextLayout.FormatRange()
+                r.start, r.length, r.format = start, end - start, self._by_value[kind._value_]
+            append(r)
+        if len(self._lists) >= CACHE_LINES:
+            self._lists.clear()
+        self._lists[text] = out
+        return out
