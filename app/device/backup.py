@@ -19,7 +19,13 @@ from typing import TYPE_CHECKING
 from app import __version__
 from app.device import conventions
 from app.device.events import JobKind
-from app.device.file_transfer import batch_timings, file_mode, read_in_file_mode, write_slot
+from app.device.file_transfer import (
+    batch_timings,
+    expect_quiet_after,
+    file_mode,
+    read_in_file_mode,
+    write_slot,
+)
 from app.device.jobs import Job, JobFailed
 from app.device.protocol import Slot, SlotKind
 from app.device.slot_records import SlotRecords, content_hash
@@ -150,6 +156,7 @@ def backup(
                 bodies[slot] = read_in_file_mode(
                     session, job, slot, n, timings, twice=twice, byte_progress=False
                 )
+            expect_quiet_after(session, job, slots[-1], timings)
             session.progress(job, len(slots), len(slots))
         target = _new_folder(folder)
         made = write_backup(target, bodies, firmware, records, session.encoding)

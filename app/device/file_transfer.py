@@ -185,6 +185,8 @@ def read_slots(session: Session, slots: list[Slot], n: int, *, restore_mode: boo
             for i, slot in enumerate(slots):
                 session.progress(job, i, len(slots), slot.wire_name)
                 out[slot] = read_in_file_mode(session, job, slot, n, timings, byte_progress=False)
+            if slots:
+                expect_quiet_after(session, job, slots[-1], timings)
             session.progress(job, len(slots), len(slots))
         return out
 
@@ -257,6 +259,31 @@ def batch_timings(session: Session, job: Job) -> ReadTimings:
         return SINGLE_READ
     wait = _BATCH_MARGIN * delays[0]
     return ReadTimings(max(BATCH_READ.empty_s, wait), max(BATCH_READ.end_s, wait))
+
+
+def expect_quiet_after(session: Session, job: Job, last: Slot, timings: ReadTimings) -> None:
+    """Inside a job, after the last slot of a batch read with `timings`: one more quiet period, in which no
+    byte may come. A slot's answer that came later than the batch waited was taken as an empty slot (or
+    as the next slot's bytes); where that happened at the last slot, its bytes arrive now: JobFailed
+    naming it, rather than a backup that holds nothing for a slot that has a program."""
+    session.expect_raw(conventions.SLOT_READ_MAX_BYTES)  # as raw bytes: a body need not end in CR LF
+    try:
+        mark = session.log.mark()
+        if session.wait_for(job, lambda m: isinstance(m, RawData), mark, timings.empty_s) is None:
+            return
+        stray = sum(len(m.data) for _, m in session.log.since(mark) if isinstance(m, RawData))
+    finally:
+        session.end_raw()
+    wait = timings.empty_s
+    raise JobFailed(
+        Text(
+            f"{stray} more byte(s) came from the controller after {last} (the last slot read) had been taken "
+            f"as complete: an answer came later than this batch waits ({wait:.2f} s), so a slot may have "
+            "been read as empty or given another slot's bytes; retry",
+            f"{last}（最后读取的文件槽）读取完毕后，控制器又发来 {stray} 字节：有应答晚于本次批量读取的"
+            f"等待时间（{wait:.2f} 秒），某个文件槽可能被读成空的或得到了其他文件槽的内容；请重试",
+        )
+    )
 
 
 @contextmanager

@@ -57,6 +57,9 @@ class _Wire:
         self._last_out = out
         self._queue.append((out, out + self._latency, byte))
 
+    def set_latency(self, latency: float) -> None:
+        self._latency = latency  # bytes under way keep their time; none overtakes another (a FIFO)
+
     def due(self, now: float) -> bytes:
         out = bytearray()
         while self._queue and self._queue[0][1] <= now:
@@ -125,6 +128,16 @@ class SimCable:
         """Put the cable back: the host may open the port again."""
         with self._lock:
             self._plugged = True
+
+    def set_latency(self, seconds: float) -> None:
+        """From now on every byte either way arrives `seconds` late: a controller that starts to answer
+        later in the middle of a conversation. Only on a cable opened with latency or line rate (its pump
+        delivers late bytes), and never 0 (that would hand bytes over ahead of those still under way)."""
+        if seconds <= 0 or not self._paced:
+            raise ValueError("set_latency needs seconds > 0, on a cable opened with latency or line rate")
+        with self._lock:
+            self._to_controller.set_latency(seconds)
+            self._to_host.set_latency(seconds)
 
     def _drop_connection(self) -> None:
         if self._open:
