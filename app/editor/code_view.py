@@ -345,26 +345,37 @@ class CodeView(QPlainTextEdit):
         )
 
     def paint_gutter(self, event: QPaintEvent) -> None:
+        # Painted whole after every change of the number of lines: the loop keeps to one call per step.
         painter = QPainter(self.gutter)
-        painter.fillRect(event.rect(), self.palette().window())
+        area = event.rect()
+        painter.fillRect(area, self.palette().window())
         painter.setFont(self.font())
         block = self.firstVisibleBlock()
         top = round(self.blockBoundingGeometry(block).translated(self.contentOffset()).top())
         height = self.fontMetrics().height()
-        width = self.gutter.width()
+        width = self.gutter.width() - _GUTTER_PAD
         current = self.textCursor().blockNumber()
-        while block.isValid() and top <= event.rect().bottom():
-            bottom = top + round(self.blockBoundingRect(block).height())
-            if block.isVisible() and bottom >= event.rect().top():
-                number = block.blockNumber()
-                severity = self._marks.get(number)
+        number = block.blockNumber()
+        plain, highlighted = QColor("#8a8a8a"), self.palette().text().color()
+        painter.setPen(plain)
+        first, last = area.top(), area.bottom()
+        marks = self._marks
+        right = Qt.AlignmentFlag.AlignRight
+        bounds = self.blockBoundingRect
+        while top <= last and block.isValid():
+            bottom = top + round(bounds(block).height())
+            if bottom >= first and block.isVisible():
+                severity = marks.get(number)
                 if severity is not None:
                     painter.fillRect(0, top, _MARK_WIDTH, bottom - top, _MARK[severity])
-                painter.setPen(self.palette().text().color() if number == current else QColor("#8a8a8a"))
-                painter.drawText(
-                    0, top, width - _GUTTER_PAD, height, Qt.AlignmentFlag.AlignRight, str(number + 1)
-                )
+                if number == current:
+                    painter.setPen(highlighted)
+                    painter.drawText(0, top, width, height, right, str(number + 1))
+                    painter.setPen(plain)
+                else:
+                    painter.drawText(0, top, width, height, right, str(number + 1))
             block = block.next()
+            number += 1
             top = bottom
         painter.end()
 
