@@ -6,21 +6,12 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from app.__main__ import main
+from test_transfer_cli import _run, _url
+
 from app.device.transfer_cli import EXIT_CHECK_ERRORS, EXIT_OK, EXIT_USAGE
 from app.robot.params.document import vendor_document
 
 BEYOND_LIMIT = "G00 J2=999\n"  # the vendor's file limits J2 to -90° … 90°
-
-
-def _run(capsys, *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out = capsys.readouterr()
-    return code, out.out, out.err
-
-
-def _url(tmp_path: Path) -> str:
-    return f"sim://?state={tmp_path / 'sim'}&clock=manual"
 
 
 def _program(tmp_path: Path, text: str) -> str:

@@ -6,31 +6,32 @@ machine, a long advance), it falls behind rather than skipping: no tick is ever 
 
 from __future__ import annotations
 
-import logging
-import threading
 import time
 
-from app.device.faults import FaultWatch
 from app.device.simulator.controller import SimulatedController
+from app.device.simulator.ticker import TickerThread
 
 PERIOD_S = 0.01
 MAX_STEP_S = 0.25  # simulated seconds in one advance: the lock is not held for long at a time
 SPEED_RANGE = (0.1, 100.0)
-_log = logging.getLogger(__name__)
 
 
-class PacedTicker:
+class PacedTicker(TickerThread):
+    """Advances a manual-clock controller by `speed` simulated seconds per wall second, at most
+    MAX_STEP_S at a time (*Try on simulator*); `set_speed` changes the pace while it runs."""
+
+    _THREAD_NAME = "sim-paced-ticker"
+    _WHERE = "simulator paced ticker"
+
     def __init__(
         self, controller: SimulatedController, speed: float = 1.0, period_s: float = PERIOD_S
     ) -> None:
         if not controller.clock.is_manual:
             raise ValueError("a paced ticker needs a controller on a manual clock")
+        super().__init__(period_s)
         self._controller = controller
-        self._period = period_s
         self._speed = _clamped(speed)
-        self._stop = threading.Event()
-        self._thread: threading.Thread | None = None
-        self.faults = FaultWatch(_log)
+        self._last = time.monotonic()
 
     @property
     def speed(self) -> float:
@@ -40,34 +41,13 @@ class PacedTicker:
         """From the next period on (any thread)."""
         self._speed = _clamped(speed)
 
-    def start(self) -> None:
-        if self._thread is not None:
-            return
-        self._stop.clear()
-        self._thread = threading.Thread(target=self._run, name="sim-paced-ticker", daemon=True)
-        self._thread.start()
+    def _started(self) -> None:
+        self._last = time.monotonic()
 
-    def stop(self) -> None:
-        thread, self._thread = self._thread, None
-        if thread is None:
-            return
-        self._stop.set()
-        if thread is not threading.current_thread():
-            thread.join(timeout=2.0)
-
-    @property
-    def running(self) -> bool:
-        return self._thread is not None
-
-    def _run(self) -> None:
-        last = time.monotonic()
-        while not self._stop.wait(self._period):
-            now = time.monotonic()
-            owed, last = (now - last) * self._speed, now
-            try:
-                self._controller.advance(min(owed, MAX_STEP_S))
-            except Exception as exc:  # a bug in one advance must not stop the clock: the run would freeze
-                self.faults.caught("simulator paced ticker", exc)
+    def _tick(self) -> None:
+        now = time.monotonic()
+        owed, self._last = (now - self._last) * self._speed, now
+        self._controller.advance(min(owed, MAX_STEP_S))
 
 
 def _clamped(speed: float) -> float:
