@@ -79,10 +79,11 @@ class CodeView(QPlainTextEdit):
         self._underlines: list[QTextEdit.ExtraSelection] = []
         self._search_marks: list[QTextEdit.ExtraSelection] = []  # the find bar's matches
         self._run_line: int | None = None  # 0-based block the run monitor shows executing
+        self._highlighted_line = -1  # the 0-based block the current line's highlight was put on
         self.gutter = _Gutter(self)
         self.blockCountChanged.connect(self._fit_gutter)
         self.updateRequest.connect(self._scroll_gutter)
-        self.cursorPositionChanged.connect(self._refresh_selections)
+        self.cursorPositionChanged.connect(self._on_cursor_moved)
         self._fit_gutter()
         self._refresh_selections()
         self.toggle_comment_action = self._action(self.tr("Toggle comment"), "Ctrl+/", self.toggle_comment)
@@ -258,12 +259,19 @@ class CodeView(QPlainTextEdit):
         return out
 
     @Slot()
+    def _on_cursor_moved(self) -> None:
+        # Typing within a line leaves its highlight where it is (its cursor and the underlines' move with
+        # the text by themselves): handing Qt a couple of thousand underlines again costs ~2 ms a key.
+        if self.textCursor().blockNumber() != self._highlighted_line:
+            self._refresh_selections()
+
     def _refresh_selections(self) -> None:
         current = QTextEdit.ExtraSelection()
         current.format.setBackground(_CURRENT_LINE)
         current.format.setProperty(QTextFormat.Property.FullWidthSelection, True)
         current.cursor = self.textCursor()
         current.cursor.clearSelection()
+        self._highlighted_line = current.cursor.blockNumber()
         # Matches under the underlines: a finding inside a match stays visible.
         self.setExtraSelections([current, *self._run_selection(), *self._search_marks, *self._underlines])
 

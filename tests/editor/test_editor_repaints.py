@@ -99,3 +99,18 @@ def test_a_short_text_after_a_long_one_is_coloured_whole_at_once(qtbot) -> None:
     editor.set_text("\n".join([LINE] * 100))  # while the long one's pass has lines to go
     assert not editor.highlighter.in_progress
     assert all(_formats(editor, n) for n in range(100))
+
+
+def test_typing_within_a_line_leaves_the_selections_as_they_are(qtbot) -> None:
+    editor = _shown(qtbot, "\n".join([LINE] * 50))
+    view = editor.view
+    view.go_to_line(10)
+    handed: list[int] = []
+    set_selections = view.setExtraSelections
+    view.setExtraSelections = lambda selections: (handed.append(len(selections)), set_selections(selections))
+    qtbot.keyClicks(view, "G08")
+    assert handed == []  # the line's highlight and the underlines move with the text by themselves
+    assert view.extraSelections()[0].cursor.block().blockNumber() == 9
+    qtbot.keyClick(view, "\r")
+    assert handed != []
+    assert view.extraSelections()[0].cursor.block().blockNumber() == 10  # the highlight follows
