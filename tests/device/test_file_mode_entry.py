@@ -61,10 +61,14 @@ def test_a_cancel_while_file_mode_is_confirmed_leaves_it_again(tmp_path, found) 
         jobs.append(read_back(session, Slot.run(3), 100))
         with pytest.raises(JobCancelled):
             jobs[0].result(5)
+
         # Before: the cancel raised before file mode's way out; the controller stayed in file mode
         # while the session, which had not noted it, went on in the mode it had found.
-        sent = events.sent()
-        assert bytes([ControlByte.IDLE]) in sent[sent.rindex(FILE_BYTE) :]
+        def left() -> bool:  # queued by the job's way out; written by the link's thread
+            sent = events.sent()
+            return bytes([ControlByte.IDLE]) in sent[sent.rindex(FILE_BYTE) :]
+
+        assert wait_until(left)
         assert wait_until(lambda: controller.mode is found and session.mode is found)
     finally:
         session.close()
