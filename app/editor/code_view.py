@@ -70,7 +70,8 @@ class CodeView(QPlainTextEdit):
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         document = QTextDocument(self)
-        document.setDocumentLayout(_DocumentLayout(document))
+        self._layout = _DocumentLayout(document)  # held here too: its override lives in this wrapper
+        document.setDocumentLayout(self._layout)
         self.setDocument(document)
         self.setFont(QFontDatabase.systemFont(QFontDatabase.SystemFont.FixedFont))
         self.setLineWrapMode(QPlainTextEdit.LineWrapMode.NoWrap)
