@@ -30,14 +30,19 @@ def open_window(qtbot, tmp_path: Path, connect: str | None = None) -> MainWindow
     create_application([])
     context = build_context(studio_settings(tmp_path))
     window = build_window(context, connect, tmp_path / "autosave")
-    qtbot.addWidget(window)
+    # pytest-qt closes the window at teardown before the fixtures' own closing: it must not ask either.
+    qtbot.addWidget(window, before_close_func=_forget_unsaved)
     window.show()
     return window
 
 
-def close_window(window: MainWindow) -> None:
+def _forget_unsaved(window: MainWindow) -> None:
     for document in window.documents.documents():
         document.set_unsaved(False)  # a question about unsaved programs would block here (tested on its own)
+
+
+def close_window(window: MainWindow) -> None:
+    _forget_unsaved(window)
     window.close()
     window.context.session.close()
 
