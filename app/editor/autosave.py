@@ -213,3 +213,14 @@ class RestoreOffer(QDialog):
     def _discard(self) -> None:
         self._autosave.discard(self._buffers)
         self.accept()
+
+
+def offer_restore(autosave: Autosave, parent: QWidget) -> RestoreOffer | None:
+    """At start (this the only instance): the buffers a crash or a kill left unsaved, offered back in a
+    dialog that does not block `parent`. None where there are none."""
+    if not autosave.found:
+        return None
+    offer = RestoreOffer(autosave, parent)
+    offer.setModal(False)
+    offer.show()
+    return offer

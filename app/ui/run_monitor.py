@@ -15,6 +15,7 @@ from PySide6.QtGui import QAction
 from PySide6.QtWidgets import QAbstractButton, QHBoxLayout, QToolBar, QToolButton, QWidget
 
 from app.device.messages import EchoLine, Message, Mode, TeachPosition, Unknown
+from app.editor.documents import DocumentTabs
 from app.editor.program_editor import ProgramEditor
 from app.editor.run_follower import RunFollower
 from app.ui.session_bridge import SessionBridge
@@ -27,6 +28,16 @@ _NOT_RUNNING = frozenset({Mode.DEBUG, Mode.FILE, Mode.RESET})
 RUNNING = frozenset({Mode.RUN, Mode.HOMING})
 
 EditorChoice = Callable[[Mode | None], ProgramEditor | None]
+
+
+def running_editor(documents: DocumentTabs, mode: Mode | None) -> ProgramEditor | None:
+    """The tab the run monitor follows: the one holding the running file (oq in homing mode, else the run
+    file T_0, also called ST), or the current tab where no tab holds it."""
+    for slot in ("OQ",) if mode is Mode.HOMING else ("T_0", "ST"):
+        document = documents.document_for_slot(slot)
+        if document is not None:
+            return document.editor
+    return documents.current_editor()
 
 
 class RunMonitor(QObject):

@@ -7,7 +7,7 @@ The trial runs the program once: a `GG8 EXIT` (the `G08 EXIT` spelled so that it
 the program) is added after its last line, where run mode would start the file again. RCM is set to 1 in
 the trial's parameter file so that every line is echoed, and soft limits are enforced (`_sIRQ=0`) even
 where the file turns them off: a move beyond them is then reported instead of made, and the summary says
-that the arm would not have been stopped."""
+that the arm would not have been stopped. The main window keeps one trial open at a time (TrialLauncher)."""
 
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ import tempfile
 from dataclasses import dataclass
 from enum import Enum, auto
 
-from PySide6.QtCore import Slot
+from PySide6.QtCore import QObject, Slot
 from PySide6.QtGui import QCloseEvent
 from PySide6.QtWidgets import (
     QComboBox,
@@ -24,6 +24,7 @@ from PySide6.QtWidgets import (
     QGroupBox,
     QHBoxLayout,
     QLabel,
+    QMainWindow,
     QPlainTextEdit,
     QPushButton,
     QToolButton,
@@ -40,6 +41,7 @@ from app.device.protocol import Slot as ControllerSlot
 from app.device.session import Session, SessionOptions
 from app.device.simulator.controller import SimulatedController
 from app.device.simulator.paced_ticker import PacedTicker
+from app.editor.documents import DocumentTabs
 from app.editor.program_editor import ProgramEditor
 from app.robot.params.document import vendor_document
 from app.robot.params.model import RobotParameters
@@ -406,3 +408,33 @@ class TryOnSimulator(QDialog):
 
     def _say(self, text: str) -> None:
         self.status.setText(text)
+
+
+class TrialLauncher(QObject):
+    """Opens the trial of `documents`' current tab in a window over `window`, one at a time: a new trial
+    ends the one open, and `shutdown` ends the last (the main window closes)."""
+
+    def __init__(self, context: StudioContext, documents: DocumentTabs, window: QMainWindow) -> None:
+        super().__init__(window)
+        self._context = context
+        self._documents = documents
+        self._window = window
+        self.trial: TryOnSimulator | None = None
+
+    @Slot()
+    def launch(self) -> None:
+        """The current tab's program on a private simulator, in a window of its own."""
+        editor = self._documents.current_editor()
+        if editor is None:
+            self._window.statusBar().showMessage(self.tr("Try on simulator: open a program first."), 10_000)
+            return
+        if self.trial is not None:
+            self.trial.shutdown()
+            self.trial.deleteLater()
+        self.trial = TryOnSimulator(self._context, editor, self._window)
+        self.trial.show()
+
+    def shutdown(self) -> None:
+        """The open trial's private simulator and its threads ended."""
+        if self.trial is not None:
+            self.trial.shutdown()
