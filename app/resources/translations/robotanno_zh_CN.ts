@@ -627,6 +627,61 @@
     </message>
 </context>
 <context>
+    <name>JobMessages</name>
+    <message>
+        <source>{job} failed: {error}</source>
+        <translation>{job} 失败：{error}</translation>
+    </message>
+    <message>
+        <source>Internal error in {where}: {error}. The application goes on; the details are logged.</source>
+        <translation>{where} 内部错误：{error}。程序继续运行；详细信息已写入日志。</translation>
+    </message>
+    <message>
+        <source>Connecting</source>
+        <translation>连接</translation>
+    </message>
+    <message>
+        <source>Reconnecting</source>
+        <translation>重新连接</translation>
+    </message>
+    <message>
+        <source>The mode change</source>
+        <translation>模式切换</translation>
+    </message>
+    <message>
+        <source>The upload</source>
+        <translation>上传</translation>
+    </message>
+    <message>
+        <source>The read-back</source>
+        <translation>读取</translation>
+    </message>
+    <message>
+        <source>The query</source>
+        <translation>查询</translation>
+    </message>
+    <message>
+        <source>Teaching</source>
+        <translation>示教</translation>
+    </message>
+    <message>
+        <source>Reading the controller&apos;s parameter file</source>
+        <translation>读取控制器参数文件</translation>
+    </message>
+    <message>
+        <source>Asking the firmware version</source>
+        <translation>查询固件版本</translation>
+    </message>
+    <message>
+        <source>The backup</source>
+        <translation>备份</translation>
+    </message>
+    <message>
+        <source>The restore</source>
+        <translation>恢复</translation>
+    </message>
+</context>
+<context>
     <name>JogPad</name>
     <message>
         <source>Switch to debug mode</source>
@@ -932,102 +987,6 @@
         <translation>文件槽</translation>
     </message>
     <message>
-        <source>&amp;File</source>
-        <translation>文件(&amp;F)</translation>
-    </message>
-    <message>
-        <source>&amp;New</source>
-        <translation>新建(&amp;N)</translation>
-    </message>
-    <message>
-        <source>&amp;Open…</source>
-        <translation>打开(&amp;O)…</translation>
-    </message>
-    <message>
-        <source>&amp;Save</source>
-        <translation>保存(&amp;S)</translation>
-    </message>
-    <message>
-        <source>Save &amp;as…</source>
-        <translation>另存为(&amp;A)…</translation>
-    </message>
-    <message>
-        <source>&amp;Close tab</source>
-        <translation>关闭标签页(&amp;C)</translation>
-    </message>
-    <message>
-        <source>Use a &amp;parameter file…</source>
-        <translation>使用参数文件(&amp;P)…</translation>
-    </message>
-    <message>
-        <source>&amp;Quit</source>
-        <translation>退出(&amp;Q)</translation>
-    </message>
-    <message>
-        <source>&amp;Connection</source>
-        <translation>连接(&amp;C)</translation>
-    </message>
-    <message>
-        <source>&amp;Connect / disconnect</source>
-        <translation>连接 / 断开(&amp;C)</translation>
-    </message>
-    <message>
-        <source>&amp;Refresh ports</source>
-        <translation>刷新端口(&amp;R)</translation>
-    </message>
-    <message>
-        <source>Reconnect &amp;automatically</source>
-        <translation>自动重连(&amp;A)</translation>
-    </message>
-    <message>
-        <source>C&amp;ontroller</source>
-        <translation>控制器(&amp;O)</translation>
-    </message>
-    <message>
-        <source>&amp;Emergency stop</source>
-        <translation>急停(&amp;E)</translation>
-    </message>
-    <message>
-        <source>{mode} mode</source>
-        <translation>{mode}模式</translation>
-    </message>
-    <message>
-        <source>&amp;Read the controller&apos;s parameters</source>
-        <translation>读取控制器参数(&amp;R)</translation>
-    </message>
-    <message>
-        <source>&amp;Pause</source>
-        <translation>暂停(&amp;P)</translation>
-    </message>
-    <message>
-        <source>C&amp;ontinue</source>
-        <translation>继续(&amp;O)</translation>
-    </message>
-    <message>
-        <source>&amp;Try on simulator…</source>
-        <translation>在仿真器上试运行(&amp;T)…</translation>
-    </message>
-    <message>
-        <source>Upload…</source>
-        <translation>上传…</translation>
-    </message>
-    <message>
-        <source>Try on simulator</source>
-        <translation>在仿真器上试运行</translation>
-    </message>
-    <message>
-        <source>&amp;Slots</source>
-        <translation>文件槽(&amp;S)</translation>
-    </message>
-    <message>
-        <source>Connection</source>
-        <translation>连接</translation>
-    </message>
-    <message>
-        <source>Layouts</source>
-        <translation>布局</translation>
-    </message>
-    <message>
         <source>not known (not connected, or not answered)</source>
         <translation>未知（未连接或无应答）</translation>
     </message>
@@ -1040,72 +999,8 @@ Controller firmware: {firmware}</source>
 控制器固件：{firmware}</translation>
     </message>
     <message>
-        <source>Internal error in {where}: {error}. The application goes on; the details are logged.</source>
-        <translation>{where} 内部错误：{error}。程序继续运行；详细信息已写入日志。</translation>
-    </message>
-    <message>
-        <source>Connecting</source>
-        <translation>连接</translation>
-    </message>
-    <message>
-        <source>Reconnecting</source>
-        <translation>重新连接</translation>
-    </message>
-    <message>
-        <source>The mode change</source>
-        <translation>模式切换</translation>
-    </message>
-    <message>
-        <source>The upload</source>
-        <translation>上传</translation>
-    </message>
-    <message>
-        <source>The read-back</source>
-        <translation>读取</translation>
-    </message>
-    <message>
-        <source>The query</source>
-        <translation>查询</translation>
-    </message>
-    <message>
-        <source>Teaching</source>
-        <translation>示教</translation>
-    </message>
-    <message>
-        <source>Reading the controller&apos;s parameter file</source>
-        <translation>读取控制器参数文件</translation>
-    </message>
-    <message>
-        <source>Asking the firmware version</source>
-        <translation>查询固件版本</translation>
-    </message>
-    <message>
-        <source>The backup</source>
-        <translation>备份</translation>
-    </message>
-    <message>
-        <source>The restore</source>
-        <translation>恢复</translation>
-    </message>
-    <message>
-        <source>Try on simulator: open a program first.</source>
-        <translation>在仿真器上试运行：请先打开一个程序。</translation>
-    </message>
-    <message>
         <source>Device</source>
         <translation>设备</translation>
-    </message>
-    <message>
-        <source>&amp;View</source>
-        <translation>视图(&amp;V)</translation>
-    </message>
-    <message>
-        <source>&amp;Help</source>
-        <translation>帮助(&amp;H)</translation>
-    </message>
-    <message>
-        <source>&amp;About RobotAnno Studio</source>
-        <translation>关于 RobotAnno Studio(&amp;A)</translation>
     </message>
     <message>
         <source>About RobotAnno Studio</source>
@@ -1122,10 +1017,6 @@ Controller firmware: {firmware}</source>
     <message>
         <source>Servo: off</source>
         <translation>伺服：断开</translation>
-    </message>
-    <message>
-        <source>{job} failed: {error}</source>
-        <translation>{job} 失败：{error}</translation>
     </message>
 </context>
 <context>
@@ -1924,6 +1815,13 @@ Controller firmware: {firmware}</source>
     </message>
 </context>
 <context>
+    <name>TrialLauncher</name>
+    <message>
+        <source>Try on simulator: open a program first.</source>
+        <translation>在仿真器上试运行：请先打开一个程序。</translation>
+    </message>
+</context>
+<context>
     <name>TryOnSimulator</name>
     <message>
         <source>Try on simulator</source>
@@ -2037,6 +1935,10 @@ Controller firmware: {firmware}</source>
         <source>Alarms: none</source>
         <translation>报警：无</translation>
     </message>
+    <message>
+        <source>The program&apos;s tab was closed: open it again and try it from there.</source>
+        <translation>程序的标签页已关闭：请重新打开并从那里试运行。</translation>
+    </message>
 </context>
 <context>
     <name>UploadDialog</name>
@@ -2081,6 +1983,10 @@ Controller firmware: {firmware}</source>
         <translation>未连接：请先连接控制器。</translation>
     </message>
     <message>
+        <source>The controller is running a program or homing: an upload would stop it. Stop it first (Idle).</source>
+        <translation>控制器正在运行程序或回零：上传会中断它。请先停止（空闲）。</translation>
+    </message>
+    <message>
         <source>Choose the slot to write.</source>
         <translation>请选择要写入的文件槽。</translation>
     </message>
@@ -2093,8 +1999,16 @@ Controller firmware: {firmware}</source>
         <translation>正在检查程序…</translation>
     </message>
     <message>
-        <source>The checker reports {count} errors: fix them (see Problems), or tick the override.</source>
-        <translation>检查器报告 {count} 个错误：请修正（见“问题”面板），或勾选忽略错误。</translation>
+        <source>Errors the checker reports: {count}. Fix them (see Problems), or tick the override.</source>
+        <translation>检查器报告的错误：{count} 个。请修正（见“问题”面板），或勾选忽略错误。</translation>
+    </message>
+    <message>
+        <source>Errors the checker reports in this program: {count}.</source>
+        <translation>检查器报告此程序的错误：{count} 个。</translation>
+    </message>
+    <message>
+        <source>Errors the checker reports in this program: {count}. The controller may stop on them or move in a way you did not mean. Upload all the same?</source>
+        <translation>检查器报告此程序的错误：{count} 个。控制器可能会因此停止，或以非预期的方式运动。仍然上传吗？</translation>
     </message>
     <message>
         <source>This program cannot be sent: {reason}</source>
@@ -2105,20 +2019,12 @@ Controller firmware: {firmware}</source>
         <translation>WR={slot}，{name}，{length} 字节（{encoding}）</translation>
     </message>
     <message>
-        <source>The checker reports {count} errors in this program.</source>
-        <translation>检查器报告此程序有 {count} 个错误。</translation>
-    </message>
-    <message>
         <source>The checker reports no errors.</source>
         <translation>检查器未报告错误。</translation>
     </message>
     <message>
         <source>Upload with errors?</source>
         <translation>带错误上传？</translation>
-    </message>
-    <message>
-        <source>The checker reports {count} errors in this program. The controller may stop on them or move in a way you did not mean. Upload all the same?</source>
-        <translation>检查器报告此程序有 {count} 个错误。控制器可能会因此停止，或以非预期的方式运动。仍然上传吗？</translation>
     </message>
     <message>
         <source>Sending to {slot}…</source>
@@ -2155,6 +2061,117 @@ Controller firmware: {firmware}</source>
     <message>
         <source>Upload failed: {error}</source>
         <translation>上传失败：{error}</translation>
+    </message>
+</context>
+<context>
+    <name>WindowMenus</name>
+    <message>
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Connection</source>
+        <translation>连接(&amp;C)</translation>
+    </message>
+    <message>
+        <source>C&amp;ontroller</source>
+        <translation>控制器(&amp;O)</translation>
+    </message>
+    <message>
+        <source>&amp;Slots</source>
+        <translation>文件槽(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;About RobotAnno Studio</source>
+        <translation>关于 RobotAnno Studio(&amp;A)</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>新建(&amp;N)</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>打开(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>保存(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save &amp;as…</source>
+        <translation>另存为(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>&amp;Close tab</source>
+        <translation>关闭标签页(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Use a &amp;parameter file…</source>
+        <translation>使用参数文件(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Connect / disconnect</source>
+        <translation>连接 / 断开(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Refresh ports</source>
+        <translation>刷新端口(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Reconnect &amp;automatically</source>
+        <translation>自动重连(&amp;A)</translation>
+    </message>
+    <message>
+        <source>&amp;Emergency stop</source>
+        <translation>急停(&amp;E)</translation>
+    </message>
+    <message>
+        <source>{mode} mode</source>
+        <translation>{mode}模式</translation>
+    </message>
+    <message>
+        <source>&amp;Read the controller&apos;s parameters</source>
+        <translation>读取控制器参数(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>暂停(&amp;P)</translation>
+    </message>
+    <message>
+        <source>C&amp;ontinue</source>
+        <translation>继续(&amp;O)</translation>
+    </message>
+    <message>
+        <source>&amp;Try on simulator…</source>
+        <translation>在仿真器上试运行(&amp;T)…</translation>
+    </message>
+    <message>
+        <source>Upload…</source>
+        <translation>上传…</translation>
+    </message>
+    <message>
+        <source>Try on simulator</source>
+        <translation>在仿真器上试运行</translation>
+    </message>
+    <message>
+        <source>Connection</source>
+        <translation>连接</translation>
+    </message>
+    <message>
+        <source>Layouts</source>
+        <translation>布局</translation>
     </message>
 </context>
 <context>
