@@ -43,6 +43,8 @@ def test_dragging_sends_at_most_ten_lines_a_second_then_the_final_value_and_a_qu
     panel = _panel(qtbot, studio)
     control = panel.controls["VE"]
     slider = control.slider
+    emitted: list[tuple[float, int, bool]] = []  # when the panel let each value go, on the GUI thread
+    control.value_sent.connect(lambda _name, value, final: emitted.append((time.monotonic(), value, final)))
     slider.setSliderDown(True)
     started = time.monotonic()
     for value in range(5_000, 25_000, 50):
@@ -59,10 +61,15 @@ def test_dragging_sends_at_most_ten_lines_a_second_then_the_final_value_and_a_qu
     during, final = sets[:-1], sets[-1]
     assert final.data == b"P VE=24900\r\n"
     assert 1 <= len(during) <= dragged / SEND_INTERVAL_S + 2
-    gaps = [b.time - a.time for a, b in itertools.pairwise(during)]
-    # Times are the link writer's, which a loaded machine may hold up for one line and not the next:
-    # a gap can be short by that delay (89 ms seen in CI), never by a whole interval as without the limit.
-    assert all(gap >= SEND_INTERVAL_S * 0.7 for gap in gaps), gaps
+    # The limit is the panel's: it lets the values go an interval apart (stamped here a thread switch
+    # after its own clock read, hence the slack; without the limit they are under a millisecond apart).
+    # The link writer's times are not evidence: a loaded machine may hold up one line and not the next
+    # (63 ms apart seen in CI).
+    let_go = [(when, value) for when, value, final in emitted if not final]
+    gaps = [b[0] - a[0] for a, b in itertools.pairwise(let_go)]
+    assert all(gap >= SEND_INTERVAL_S * 0.5 for gap in gaps), gaps
+    # ... and every value it let go reached the wire, in order, nothing else
+    assert [t.data for t in during] == [f"P VE={value}\r\n".encode() for _, value in let_go]
     last_set = studio.traffic.lines().index("P VE=24900")
     assert "P=VE" in studio.traffic.lines()[last_set:]
     assert studio.controller.machine.settings.ve == 24_900
