@@ -14,7 +14,7 @@ from app import __version__
 from app.command_line import display_language
 from app.device.session import Session
 from app.resources import resource
-from app.robot.params.document import vendor_parameters
+from app.robot.params.document import vendor_document
 from app.ui import settings as keys
 from app.ui.app_icon import application_icon
 from app.ui.context import StudioContext
@@ -62,10 +62,11 @@ def create_application(argv: list[str]) -> QApplication:
 
 def build_context(settings: Settings | None = None) -> StudioContext:
     """Settings, session and its bridge, and the robot model from the vendor's parameter file."""
-    params = vendor_parameters()
+    example = vendor_document()
+    params = example.parameters()
     bridge = SessionBridge()
     session = Session(bridge.post, parameters=params)
-    robot = RobotModel(params)
+    robot = RobotModel(params, document=example)
 
     def share_parameters() -> None:  # the session picks its emergency stop by them
         session.parameters = robot.parameters

@@ -16,7 +16,7 @@ from app.device.controller_parameters import ControllerParameters, read_firmware
 from app.device.events import JobFinished, JobKind, JobProgress, SessionState, StateChanged
 from app.device.jobs import Job
 from app.device.messages import Mode
-from app.robot.params.document import ParamDocument, vendor_parameters
+from app.robot.params.document import ParamDocument, vendor_document
 from app.robot.params.model import RobotParameters
 from app.robot.params.usable import UnusableParameters, usable_parameters
 from app.ui.context import StudioContext
@@ -31,9 +31,10 @@ class ParameterChoice(Enum):
     USE_EXAMPLE = auto()
 
 
-def load_parameter_file(path: Path) -> RobotParameters:
-    """For the worker thread: the typed values of a Parameter.ini on disk; OSError or UnusableParameters."""
-    return usable_parameters(ParamDocument.load(path))
+def load_parameter_file(path: Path) -> tuple[ParamDocument, RobotParameters]:
+    """For the worker thread: a Parameter.ini on disk and its typed values; OSError or UnusableParameters."""
+    document = ParamDocument.load(path)
+    return document, usable_parameters(document)
 
 
 class ControllerParameterReader(QObject):
@@ -121,7 +122,7 @@ class ControllerParameterReader(QObject):
                 result: ControllerParameters = job.result(0)
                 source = ParameterSource(ParameterOrigin.CONTROLLER, read_at=result.read_at)
                 self.confirmed = True
-                self._context.robot.set_parameters(result.parameters, source)
+                self._context.robot.set_parameters(result.parameters, source, result.document)
             elif event.kind is JobKind.READ_PARAMETERS and self._context.session.state.is_open:
                 self.offer_choice(event.error.pick(message_language()))
         elif self._firmware_job is not None and event.job_id == self._firmware_job.id:
@@ -191,7 +192,8 @@ class ControllerParameterReader(QObject):
                 self.open_file()
             case ParameterChoice.USE_EXAMPLE:
                 self.confirmed = True  # chosen for this connection, and named in amber all the same
-                self._context.robot.set_parameters(vendor_parameters(), ParameterSource.example())
+                example = vendor_document()
+                self._context.robot.set_parameters(example.parameters(), ParameterSource.example(), example)
 
     # --- a file from disk ------------------------------------------------------------------------
     def choose_file(self) -> Path | None:
@@ -222,7 +224,9 @@ class ControllerParameterReader(QObject):
         error = outcome.error
         if error is None:
             self.confirmed = True
-            self._context.robot.set_parameters(outcome.value, ParameterSource(ParameterOrigin.FILE, path))
+            document, parameters = outcome.value
+            source = ParameterSource(ParameterOrigin.FILE, path)
+            self._context.robot.set_parameters(parameters, source, document)
             return
         detail = error.text.pick(message_language()) if isinstance(error, UnusableParameters) else str(error)
         self.offer_choice(self.tr("{file}: {detail}").format(file=path.name, detail=detail))

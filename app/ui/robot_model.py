@@ -11,6 +11,7 @@ from PySide6.QtCore import QObject, Signal
 
 from app.device.motion_guard import MotionGuard
 from app.robot.kinematics import Kinematics, make_kinematics
+from app.robot.params.document import ParamDocument
 from app.robot.params.model import RobotParameters
 
 
@@ -41,10 +42,12 @@ class RobotModel(QObject):
         params: RobotParameters,
         parent: QObject | None = None,
         source: ParameterSource | None = None,
+        document: ParamDocument | None = None,
     ) -> None:
         super().__init__(parent)
         self._params = params
         self._source = source or ParameterSource.example()
+        self._document = document
         self._kinematics = make_kinematics(params)
         self._guard = MotionGuard(params)
 
@@ -57,6 +60,12 @@ class RobotModel(QObject):
         return self._source
 
     @property
+    def document(self) -> ParamDocument | None:
+        """The file the parameters in use were read from (the controller's, a file, the example), as read;
+        None where not known. The parameter form opens a copy of it."""
+        return self._document
+
+    @property
     def kinematics(self) -> Kinematics:
         return self._kinematics
 
@@ -64,11 +73,18 @@ class RobotModel(QObject):
     def guard(self) -> MotionGuard:
         return self._guard
 
-    def set_parameters(self, params: RobotParameters, source: ParameterSource | None = None) -> None:
-        """`source` None keeps the one named now (a change made in place)."""
+    def set_parameters(
+        self,
+        params: RobotParameters,
+        source: ParameterSource | None = None,
+        document: ParamDocument | None = None,
+    ) -> None:
+        """`source` None keeps the one named now (a change made in place); with a new source, `document` is
+        the file it was read from (None: not known)."""
         self._params = params
         if source is not None:
             self._source = source
+            self._document = document
         self._kinematics = make_kinematics(params)
         self._guard = self._guard.with_parameters(params)
         self.changed.emit()

@@ -40,6 +40,7 @@ def test_the_controllers_own_file_is_used_everywhere_and_named(qtbot, window, tm
     _wait_read(qtbot, window)
     robot = window.context.robot
     assert robot.source.origin is ParameterOrigin.CONTROLLER
+    assert robot.document is not None and robot.document.body_bytes() == body  # the form edits this file
     assert window.parameter_source.text().startswith("Parameters: controller (read ")
     assert window.parameter_source.styleSheet() == ""
     assert "Firmware: not known" in window.parameter_source.toolTip()  # asked in debug mode (lines)
@@ -98,6 +99,7 @@ def test_open_a_file_from_disk_instead(qtbot, window, tmp_path) -> None:
     robot = window.context.robot
     qtbot.waitUntil(lambda: robot.source.origin is ParameterOrigin.FILE, timeout=5000)
     assert robot.source.path == good
+    assert robot.document is not None and robot.document.to_bytes() == good.read_bytes()
     assert robot.parameters.pulses_per_rev[1] == 288000
     assert window.parameter_source.text() == "Parameters: file Parameter.ini"
     assert str(good) in window.parameter_source.toolTip()
