@@ -6,13 +6,11 @@ from app.findings import Finding, Fix, Severity, Text, sort_findings
 from app.robot.params.charset import shown
 from app.robot.params.document import Entry, ParamDocument
 from app.robot.params.model import JOINTS, LISTED_KEYS, SPEC_BY_KEY, KeyKind, KeySpec
+from app.robot.params.ranges import LIMIT_SPAN_DEG, NONZERO_DH, POSITIVE_KEYS, in_range, range_wanted
 from app.robot.params.syntax import LineKind, Problem
 from app.robot.params.value_text import is_whole, parse_number
 
 ERROR, WARNING = Severity.ERROR, Severity.WARNING
-POSITIVE_KEYS = ("_ac", "_de", "_vpp")  # R011: speeds and accelerations above zero
-NONZERO_DH = ("_h2", "_h4")  # R009: upper arm and forearm lengths
-LIMIT_SPAN_DEG = 360.0
 _LOWER_KEYS = {spec.key.lower(): spec.key for spec in LISTED_KEYS}
 
 
@@ -157,34 +155,11 @@ def _value_findings(spec: KeySpec, number: float, entry: Entry) -> list[Finding]
             f"第 {joint} 轴软件限位超出 ±360°",
             WARNING,
         )
-    wanted = _range_wanted(spec)
-    if wanted is None or _in_range(spec, number):
+    wanted = range_wanted(spec)
+    if wanted is None or in_range(spec, number):
         return []
-    return at("R008", f"must be {wanted.en}", f"应为{wanted.zh}")
-
-
-def _range_wanted(spec: KeySpec) -> Text | None:
-    """The rule of a ranged key in words, or None where the key has no range."""
-    if spec.kind is KeyKind.FLAG:
-        return Text(en="0 or 1", zh=" 0 或 1")
-    lo, hi = spec.minimum, spec.maximum
-    whole_en, whole_zh = ("a whole number ", "的整数") if spec.kind is KeyKind.INTEGER else ("", "")
-    if lo is not None and hi is not None:
-        return Text(en=f"{whole_en}from {lo:g} to {hi:g}", zh=f" {lo:g}～{hi:g}{whole_zh}")
-    if lo is not None:
-        return Text(en=f"{whole_en}{lo:g} or more", zh=f"不小于 {lo:g}{whole_zh}")
-    if hi is not None:
-        return Text(en=f"{whole_en}{hi:g} or less", zh=f"不大于 {hi:g}{whole_zh}")
-    return None
-
-
-def _in_range(spec: KeySpec, number: float) -> bool:
-    if spec.kind is KeyKind.FLAG:
-        return number in (0, 1)
-    if spec.kind is KeyKind.INTEGER and not is_whole(number):
-        return False
-    above = spec.minimum is None or number >= spec.minimum
-    return above and (spec.maximum is None or number <= spec.maximum)
+    gap = " " if wanted.zh[:1].isdigit() else ""  # 应为 4～400, but 应为不小于 0
+    return at("R008", f"must be {wanted.en}", f"应为{gap}{wanted.zh}")
 
 
 def _limit_findings(numbers: dict[str, tuple[float, Entry]]) -> list[Finding]:
