@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import difflib
 import os
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from app.findings import Text
 from app.resources import vendor_parameter_ini
 from app.robot.params import charset
 from app.robot.params.atomic_file import write_atomic
@@ -54,13 +56,22 @@ class ParamDocument:
     Where a key is defined more than once the last definition counts (`values`, `get`, `set`,
     `line_of`); the validator reports the others (R010)."""
 
-    def __init__(self, lines: list[Line], encoding: str, bom: bool, original: bytes) -> None:
+    def __init__(
+        self,
+        lines: list[Line],
+        encoding: str,
+        bom: bool,
+        original: bytes,
+        disk_body_length: int | None = None,
+    ) -> None:
+        """`disk_body_length`: the body length the header's stated length is checked against (default:
+        the body of `lines`)."""
         self._lines = lines
         self._encoding = encoding
         self._bom = bom
         self._original = original
         self._header = parse_header([ln.text for ln in lines[:HEADER_LINES]])
-        self._disk_body_length = self._body_length()
+        self._disk_body_length = self._body_length() if disk_body_length is None else disk_body_length
 
     # --- reading ---------------------------------------------------------------------------------
     @classmethod
@@ -230,6 +241,39 @@ class ParamDocument:
         self._lines.insert(at, Line(charset.encode(text, self._encoding), eol, text, parse_line(text)))
         return at + 1
 
+    def with_text(self, text: str) -> ParamDocument:
+        """A new document whose decoded text is `text` (lines ended by LF or CR LF), for a raw-text view.
+
+        Every line whose text is unchanged keeps its exact bytes and line end, matched line by line so
+        that inserting or deleting lines keeps the rest; new and changed lines are written in this
+        document's encoding with its usual line end; a BOM stays. `original_bytes` stays this
+        document's, so `is_modified` still compares with the file as read. UnencodableText (a
+        ValueError) where a line holds a character the encoding cannot write."""
+        texts, last_has_eol = _split_lines(text)
+        old = [ln.text for ln in self._lines]
+        kept: list[tuple[bytes, bytes] | None] = [None] * len(texts)
+        matcher = difflib.SequenceMatcher(None, old, texts, autojunk=False)
+        for tag, i1, _, j1, j2 in matcher.get_opcodes():
+            if tag == "equal":
+                for k in range(j2 - j1):
+                    ln = self._lines[i1 + k]
+                    raw = ln.raw[len(charset.BOM) :] if i1 + k == 0 and self._bom else ln.raw
+                    kept[j1 + k] = (raw, ln.eol)
+        parts: list[bytes] = []
+        for n, line_text in enumerate(texts):
+            raw, eol = kept[n] or (self._encoded(n + 1, line_text), b"")
+            wants_eol = n < len(texts) - 1 or last_has_eol
+            # A kept line that was last (without a line end) may now be followed by others, or be last.
+            parts.append(raw + ((eol or self.line_end) if wants_eol else b""))
+        data = (charset.BOM if self._bom else b"") + b"".join(parts)
+        parsed = ParamDocument.from_bytes(data, self._encoding)
+        # As after `set`, a body edited in place is checked against the header as read; a header whose
+        # stated length was retyped (or is new) is checked against the body it now heads.
+        was, now = self._header, parsed._header
+        same = was is not None and now is not None and now.stated_length == was.stated_length
+        disk = self._disk_body_length if same else None
+        return ParamDocument(parsed._lines, self._encoding, parsed._bom, self._original, disk)
+
     def insertion_line(self, key: str) -> int:
         """The 1-based line after which `add` puts `key` (0: at the very start of the body)."""
         spec = SPEC_BY_KEY.get(key)
@@ -261,6 +305,12 @@ class ParamDocument:
     def _body_length(self) -> int:
         return sum(len(ln.raw) + len(ln.eol) for ln in self._lines[self._body_start() :])
 
+    def _encoded(self, line: int, text: str) -> bytes:
+        try:
+            return charset.encode(text, self._encoding)
+        except UnicodeEncodeError as error:
+            raise UnencodableText(line, text[error.start], self._encoding) from None
+
     def _checked(self, text: str) -> str:
         try:
             text.encode(self._encoding)
@@ -284,6 +334,33 @@ class ParamDocument:
     def __repr__(self) -> str:
         header = "with" if self._header is not None else "no"
         return f"<ParamDocument {len(self._lines)} lines, {self._encoding}, {header} header>"
+
+
+class UnencodableText(ValueError):
+    """A line of a new text holds a character the document's encoding cannot write."""
+
+    def __init__(self, line: int, char: str, encoding: str) -> None:
+        name = "GBK" if encoding == charset.GBK else "UTF-8"
+        code = f"U+{ord(char):04X}"
+        super().__init__(f"line {line}: the character {char!r} ({code}) cannot be written in {name}")
+        self.line = line
+        self.char = char
+        self.encoding = encoding
+        self.message = Text(
+            en=f"line {line}: the character '{char}' ({code}) cannot be written in {name}",
+            zh=f"第 {line} 行：字符“{char}”（{code}）无法用 {name} 编码保存",
+        )
+
+
+def _split_lines(text: str) -> tuple[list[str], bool]:
+    """The line texts of `text` (split at LF, a CR before it dropped, as `from_bytes` does) and whether
+    the last line has a line end."""
+    parts = text.split("\n")
+    last_has_eol = parts[-1] == ""
+    if last_has_eol:
+        parts.pop()
+    followed = len(parts) if last_has_eol else len(parts) - 1  # parts[:followed] had an LF after them
+    return [p[:-1] if i < followed and p.endswith("\r") else p for i, p in enumerate(parts)], last_has_eol
 
 
 def _mark_header(lines: list[Line]) -> None:
