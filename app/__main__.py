@@ -5,11 +5,12 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 from app import __version__
 from app.command_line import prepare_streams, run_to_closed_pipe
 from app.device import cli as device_cli
-from app.device import transfer_cli
+from app.device import commission_cli, transfer_cli
 from app.program import cli as program_cli
 from app.robot import cli as robot_cli
 
@@ -27,9 +28,16 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     device_cli.register(sub)
     transfer_cli.register(sub)
-    robot_cli.register(sub)
+    params_actions = robot_cli.register(sub)
+    commission_cli.register(params_actions, _data_folder)
     program_cli.register(sub)
     return parser
+
+
+def _data_folder() -> Path:
+    from app.ui.user_folders import data_folder  # only here may a command reach into ui (no Qt in it)
+
+    return data_folder()
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -158,7 +158,7 @@ def backup(
                 )
             expect_quiet_after(session, job, slots[-1], timings)
             session.progress(job, len(slots), len(slots))
-        target = _new_folder(folder)
+        target = new_backup_folder(folder)
         made = write_backup(target, bodies, firmware, records, session.encoding)
         if records is not None:
             for slot, body in bodies.items():
@@ -178,7 +178,8 @@ def backup(
     return session.submit(JobKind.BACKUP, work)
 
 
-def _new_folder(parent: Path) -> Path:
+def new_backup_folder(parent: Path) -> Path:
+    """A name for a new backup folder in `parent`: `backup-YYYYmmdd-HHMMSS` (local time), not yet taken."""
     stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
     target = parent / f"{FOLDER_PREFIX}{stamp}"
     n = 2

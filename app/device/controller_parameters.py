@@ -44,6 +44,20 @@ def read_parameters(session: Session) -> Job:
 
 
 def _read_parameters(session: Session, job: Job) -> ControllerParameters:
+    body = read_parameter_body(session, job)
+    document = ParamDocument.from_bytes(body, session.encoding)
+    try:
+        parameters = usable_parameters(document)
+    except UnusableParameters as exc:
+        raise JobFailed(
+            Text(f"the controller's parameter file has {exc.text.en}", f"控制器的参数文件有 {exc.text.zh}")
+        ) from exc
+    return ControllerParameters(document, parameters, time.time())
+
+
+def read_parameter_body(session: Session, job: Job) -> bytes:
+    """Inside a job: the controller's parameter file as it stores it, read twice and compared, only while
+    it is idle; JobFailed saying why otherwise (or where it sends nothing). Its content is not checked."""
     mode = session.ask_mode(job)
     if mode is None:
         raise JobFailed(
@@ -71,14 +85,7 @@ def _read_parameters(session: Session, job: Job) -> ControllerParameters:
                 "控制器没有发送参数文件（WR=P 没有应答）",
             )
         )
-    document = ParamDocument.from_bytes(body, session.encoding)
-    try:
-        parameters = usable_parameters(document)
-    except UnusableParameters as exc:
-        raise JobFailed(
-            Text(f"the controller's parameter file has {exc.text.en}", f"控制器的参数文件有 {exc.text.zh}")
-        ) from exc
-    return ControllerParameters(document, parameters, time.time())
+    return body
 
 
 def read_firmware(session: Session) -> Job:

@@ -19,10 +19,11 @@ EXIT_FINDINGS = 1  # check: an error found; set: refused; diff: the files differ
 EXIT_TROUBLE = 2  # a file that cannot be read or written, a malformed argument
 
 
-def register(sub: argparse._SubParsersAction) -> None:
-    """Add `params` with its actions to the subcommands of `python -m app`."""
-    parser = sub.add_parser("params", help="check, change and compare Parameter.ini files")
-    add_actions(parser)
+def register(sub: argparse._SubParsersAction) -> argparse._SubParsersAction:
+    """Add `params` with its actions to the subcommands of `python -m app`; returns the actions, to which
+    `app/__main__.py` adds those of other rooms (`commission` talks to a controller: app/device)."""
+    parser = sub.add_parser("params", help="check, change, compare and commission Parameter.ini files")
+    return add_actions(parser)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -33,7 +34,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     return int(args.run(args))
 
 
-def add_actions(parser: argparse.ArgumentParser) -> None:
+def add_actions(parser: argparse.ArgumentParser) -> argparse._SubParsersAction:
     actions = parser.add_subparsers(dest="params_action", metavar="ACTION", required=True)
 
     check = actions.add_parser("check", help="report the findings of a parameter file (R001–R013)")
@@ -56,6 +57,7 @@ def add_actions(parser: argparse.ArgumentParser) -> None:
     compare.add_argument("--json", action="store_true", help="print a JSON list of {key, old, new}")
     _common(compare)
     compare.set_defaults(run=run_diff)
+    return actions
 
 
 def _common(parser: argparse.ArgumentParser) -> None:
