@@ -1,0 +1,169 @@
+"""One parameter file's tab: a toolbar, the form beside the raw text, a line saying what stops an upload."""
+
+from __future__ import annotations
+
+from contextlib import suppress
+
+from PySide6.QtCore import Qt, Signal, Slot
+from PySide6.QtGui import QAction
+from PySide6.QtWidgets import QMenu, QSplitter, QToolBar, QToolButton, QVBoxLayout, QWidget
+
+from app.findings import Text
+from app.ui.language import message_language
+from app.ui.parameters.parameter_document import ParameterFileDocument
+from app.ui.parameters.parameter_form import ParameterForm
+from app.ui.parameters.raw_view import RawView
+from app.widgets.elided_label import ElidedLabel
+
+_ERROR_STYLE = "color: #c62828;"
+_OK_STYLE = "color: #2e7d32;"
+
+
+class ParameterPage(QWidget):
+    """The form and the raw view edit `file` together; the toolbar's controller entries are signals (the
+    tabs' owner has the controller). Save and Save as are `save_action` and `save_as_action`."""
+
+    read_requested = Signal()
+    compare_file_requested = Signal()
+    compare_controller_requested = Signal()
+    commission_requested = Signal()
+
+    def __init__(self, file: ParameterFileDocument, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setObjectName("parameter_page")
+        self.file = file
+        self._connected = False
+        self._from_raw = False  # the document changes by the raw view's text: that view is left alone
+        self.toolbar = QToolBar(self)
+        self.toolbar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
+        self.save_action = self.toolbar.addAction(self.tr("Save"))
+        self.save_as_action = self.toolbar.addAction(self.tr("Save as…"))
+        self.toolbar.addSeparator()
+        self.read_action = self._signal_action(self.tr("Read from controller"), self.read_requested)
+        self.compare_menu = QMenu(self)
+        self.compare_file_action = self.compare_menu.addAction(self.tr("A file…"))
+        self.compare_file_action.triggered.connect(self.compare_file_requested)
+        self.compare_controller_action = self.compare_menu.addAction(self.tr("The controller"))
+        self.compare_controller_action.triggered.connect(self.compare_controller_requested)
+        self.compare_button = QToolButton(self.toolbar)
+        self.compare_button.setText(self.tr("Compare with"))
+        self.compare_button.setMenu(self.compare_menu)
+        self.compare_button.setPopupMode(QToolButton.ToolButtonPopupMode.InstantPopup)
+        self.toolbar.addWidget(self.compare_button)
+        self.upload_action = self._signal_action(self.tr("Upload to controller…"), self.commission_requested)
+
+        self.form = ParameterForm(self)
+        self.raw = RawView(self)
+        self.form_message = self._message_label("form_message")
+        self.raw_message = self._message_label("raw_message")
+        self.splitter = QSplitter(Qt.Orientation.Horizontal, self)
+        self.splitter.setChildrenCollapsible(False)
+        self.splitter.addWidget(_column(self.form, self.form_message))
+        self.splitter.addWidget(_column(self.raw, self.raw_message))
+        self.splitter.setStretchFactor(0, 3)
+        self.splitter.setStretchFactor(1, 2)
+        self.status = ElidedLabel(parent=self)
+        self.status.setObjectName("parameter_status")
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.setSpacing(2)
+        layout.addWidget(self.toolbar)
+        layout.addWidget(self.splitter, 1)
+        layout.addWidget(self.status)
+
+        self.form.value_edited.connect(self._on_value_edited)
+        self.form.key_focused.connect(self._on_key_focused)
+        self.raw.text_edited.connect(self._on_raw_edited)
+        file.changed.connect(self._refresh)
+        self._refresh()
+
+    def _signal_action(self, text: str, signal: Signal) -> QAction:
+        action = self.toolbar.addAction(text)
+        action.triggered.connect(signal)
+        return action
+
+    def _message_label(self, name: str) -> ElidedLabel:
+        label = ElidedLabel(parent=self)
+        label.setObjectName(name)
+        label.setStyleSheet(_ERROR_STYLE)
+        label.hide()
+        return label
+
+    def set_connected(self, connected: bool) -> None:
+        """Whether a controller is there to read from, compare with and upload to."""
+        self._connected = connected
+        self._show_actions()
+
+    # --- edits ---------------------------------------------------------------------------------------
+    @Slot(str, str)
+    def _on_value_edited(self, key: str, text: str) -> None:
+        self.raw.flush()  # what was typed there first, so the form's edit lands on it
+        self._show_refusal(self.form_message, self.file.set_value(key, text))
+
+    @Slot(str)
+    def _on_key_focused(self, key: str) -> None:
+        # A listed key the file lacks has no line: its place is the File box's R002.
+        with suppress(KeyError):
+            self.raw.go_to_line(self.file.document.line_of(key))
+
+    @Slot(str)
+    def _on_raw_edited(self, text: str) -> None:
+        self._from_raw = True
+        try:
+            refusal = self.file.set_raw_text(text)
+        finally:
+            self._from_raw = False
+        self._show_refusal(self.raw_message, refusal)
+
+    def _show_refusal(self, label: ElidedLabel, refusal: Text | None) -> None:
+        label.setText(refusal.pick(message_language()) if refusal is not None else "")
+        label.setVisible(refusal is not None)
+
+    # --- showing -------------------------------------------------------------------------------------
+    @Slot()
+    def _refresh(self) -> None:
+        file = self.file
+        self.form.show_document(file.document, file.findings, file.baseline)
+        if not self._from_raw:
+            self.raw.show_text(file.document.text())
+        self.raw.show_findings(file.findings)
+        self._show_status()
+        self._show_actions()
+
+    def _show_status(self) -> None:
+        errors, warnings = self.file.counts()
+        if errors:
+            text = self.tr(
+                "Errors: {errors}, warnings: {warnings}. Upload refused until the errors are mended."
+            )
+        elif warnings:
+            text = self.tr("Warnings: {warnings}, no errors.")
+        else:
+            text = self.tr("No problems found.")
+        self.status.setText(text.format(errors=errors, warnings=warnings))
+        self.status.setStyleSheet(_ERROR_STYLE if errors else _OK_STYLE if not warnings else "")
+
+    def _show_actions(self) -> None:
+        not_connected = self.tr("Not connected: connect to a controller first")
+        for action in (self.read_action, self.compare_controller_action):
+            action.setEnabled(self._connected)
+            action.setToolTip("" if self._connected else not_connected)
+        errors, _ = self.file.counts()
+        self.upload_action.setEnabled(self._connected and not errors)
+        if errors:
+            tip = self.tr("The file has errors ({errors}): mend them before uploading").format(errors=errors)
+        elif not self._connected:
+            tip = not_connected
+        else:
+            tip = self.tr("Back up the controller's file, show the changes, upload and verify")
+        self.upload_action.setToolTip(tip)
+
+
+def _column(view: QWidget, message: QWidget) -> QWidget:
+    column = QWidget()
+    layout = QVBoxLayout(column)
+    layout.setContentsMargins(0, 0, 0, 0)
+    layout.setSpacing(2)
+    layout.addWidget(view, 1)
+    layout.addWidget(message)
+    return column
