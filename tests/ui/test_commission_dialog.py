@@ -24,7 +24,7 @@ from app.robot.params.document import ParamDocument, vendor_document
 from app.ui.hold_jog import HoldState
 from app.ui.main_window import MainWindow
 from app.ui.parameters.commission_dialog import CommissionDialog, Phase
-from app.ui.parameters.controller_io import ParameterControllerIO
+from app.ui.parameters.controller_io import ParameterControllerIO, newest_backup_folder
 from app.ui.robot_model import ParameterOrigin
 from app.ui.user_folders import DATA_FOLDER_VARIABLE, data_folder
 from app.widgets.jog_pad import JogKey, JogMode
@@ -327,6 +327,19 @@ def test_refusals_and_a_file_the_controller_already_holds(qtbot, bench, tmp_path
     io.commission(parameter_file(NEW), "Parameter.ini")
     assert io.dialog is not None and io.dialog.phase is Phase.REFUSED
     assert io.dialog.status.text() == "Not connected: connect to a controller first."
+    read: list[ParamDocument] = []
+    io.read(read.append)
+    assert io.read_box is not None and io.read_box.isVisible() and not read
+    assert io.read_box.status.text() == "Not connected: connect to a controller first."
+    assert io.read_box.close_button.isVisible() and not io.read_box.cancel_button.isVisible()
+
+
+def test_the_newest_backup_is_found_by_its_time_then_its_number(tmp_path) -> None:
+    assert newest_backup_folder(tmp_path / "none") is None
+    for name in ("backup-20240101-120000", "backup-20240101-120000-2", "backup-20240101-120000-10",
+                 "backup-20231231-235959-99", "backup-later", "notes"):  # fmt: skip
+        (tmp_path / name).mkdir()
+    assert newest_backup_folder(tmp_path) == tmp_path / "backup-20240101-120000-10"
 
 
 def _review_same(qtbot, io: ParameterControllerIO, doc: ParamDocument) -> CommissionDialog:
