@@ -7,6 +7,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 from enum import Enum, auto
 from pathlib import Path
+from typing import Protocol
 
 from PySide6.QtCore import QEvent, QLocale, QObject, Qt, Signal, Slot
 from PySide6.QtGui import QDragEnterEvent, QDropEvent
@@ -28,6 +29,19 @@ class RecentFiles:
 
     load: Callable[[], list[str]]
     store: Callable[[list[str]], None]
+
+
+class OtherTabs(Protocol):
+    """Tabs of another kind in the workspace (parameter files): the files that open as theirs, and the File
+    menu's Save, Save as and Close while one of theirs is the current tab."""
+
+    def opens(self, path: Path) -> bool: ...
+    def open_file(self, path: Path) -> object: ...
+    def owns(self, widget: QWidget | None) -> bool: ...
+    def file_filter(self) -> str: ...
+    def save_current(self) -> None: ...
+    def save_current_as(self) -> None: ...
+    def close_current(self) -> None: ...
 
 
 class Choice(Enum):
@@ -176,6 +190,7 @@ class DocumentTabs(QTabWidget):
         # Whether Esc may close a find bar rather than reach the emergency stop (the window says: only while
         # no controller is connected). Given to every editor made from then on.
         self.find_closes_on_escape: Callable[[], bool] | None = None
+        self.other_tabs: OtherTabs | None = None  # parameter files open as theirs (current_document() None)
         self._untitled = 0
         self.drops = FileDrops(self)
         self.drops.watch(self)
@@ -253,15 +268,32 @@ class DocumentTabs(QTabWidget):
 
     @Slot()
     def save_current(self) -> None:
-        self.save()
+        other = self._other_current()
+        if other is not None:
+            other.save_current()
+        else:
+            self.save()
 
     @Slot()
     def save_current_as(self) -> None:
-        self.save_as()
+        other = self._other_current()
+        if other is not None:
+            other.save_current_as()
+        else:
+            self.save_as()
 
     @Slot()
     def close_current(self) -> None:
-        self.close_document()
+        other = self._other_current()
+        if other is not None:
+            other.close_current()
+        else:
+            self.close_document()
+
+    def _other_current(self) -> OtherTabs | None:
+        """The other tabs where the current tab is one of theirs."""
+        other = self.other_tabs
+        return other if other is not None and other.owns(self.currentWidget()) else None
 
     # --- files ----------------------------------------------------------------------------------
     @Slot()
@@ -273,8 +305,12 @@ class DocumentTabs(QTabWidget):
             self.open_file(Path(path))
 
     def open_file(self, path: Path, encoding: str | None = None) -> ProgramDocument | None:
-        """Open (or go to where open already) a program file; None, and the reason shown, where it cannot."""
+        """Open (or go to where open already) a program file; None, and the reason shown, where it cannot.
+        A file the other tabs open (a parameter file) opens as theirs: None here."""
         path = Path(path)
+        if self.other_tabs is not None and self.other_tabs.opens(path):
+            self.other_tabs.open_file(path)
+            return None
         open_already = self.document_for_path(path)
         if open_already is not None:
             self.setCurrentWidget(open_already.editor)
@@ -282,7 +318,7 @@ class DocumentTabs(QTabWidget):
         try:
             file = load(path, encoding)  # at most a few hundred kB: read at once on the GUI thread
         except FileNotFoundError:
-            self._forget_recent(path)
+            self.forget_recent(path)
             self._show_error(self.tr("The file {path} does not exist (any more).").format(path=path))
             return None
         except (OSError, ProgramFileError) as error:
@@ -293,7 +329,7 @@ class DocumentTabs(QTabWidget):
         document = self._add(file, file.text, path, path.name)
         if blank is not None and blank.path is None and not blank.unsaved and not blank.editor.text():
             self._remove(blank)  # the empty Untitled tab the window starts with makes way, as in any editor
-        self._remember_recent(path)
+        self.remember_recent(path)
         return document
 
     def save(self, document: ProgramDocument | None = None) -> bool:
@@ -327,7 +363,7 @@ class DocumentTabs(QTabWidget):
             reason = error.message.pick(QLocale().name()) if isinstance(error, ProgramFileError) else error
             self._show_error(self.tr("Not saved to {path}: {reason}").format(path=path, reason=reason))
             return False
-        self._remember_recent(path)
+        self.remember_recent(path)
         self.document_saved.emit(document)
         return True
 
@@ -394,12 +430,12 @@ class DocumentTabs(QTabWidget):
     def recent_files(self) -> list[Path]:
         return [Path(p) for p in self._recent.load()]
 
-    def _remember_recent(self, path: Path) -> None:
+    def remember_recent(self, path: Path) -> None:
         text = str(path.resolve())
         kept = [p for p in self._recent.load() if p != text]
         self._recent.store([text, *kept][:RECENT_LIMIT])
 
-    def _forget_recent(self, path: Path) -> None:
+    def forget_recent(self, path: Path) -> None:
         text = str(path.resolve())
         self._recent.store([p for p in self._recent.load() if p != text])
 
@@ -414,7 +450,9 @@ class DocumentTabs(QTabWidget):
             self.recent_menu.addAction(self.tr("(none)")).setEnabled(False)
 
     def _file_filter(self) -> str:
-        return self.tr("Programs ({patterns});;All files (*)").format(patterns=FILE_PATTERNS)
+        programs = self.tr("Programs ({patterns})").format(patterns=FILE_PATTERNS)
+        others = [self.other_tabs.file_filter()] if self.other_tabs is not None else []
+        return ";;".join([programs, *others, self.tr("All files (*)")])
 
     def _folder(self) -> str:
         recent = self.recent_files()

@@ -34,6 +34,7 @@ from app.ui.jog_panel import JogPanel
 from app.ui.layouts import LayoutSwitcher, first_size, scrolling
 from app.ui.menus import WindowMenus
 from app.ui.parameter_source_label import ParameterSourceLabel
+from app.ui.parameters.parameter_tabs import build_parameter_tabs
 from app.ui.position_panel import PositionPanel
 from app.ui.run_monitor import RunMonitor, RunToolbar, running_editor
 from app.ui.safety_panel import SafetyPanel
@@ -129,6 +130,8 @@ class MainWindow(QMainWindow):
         # A message is cut at the status bar's edge: the whole of it stays readable in the tooltip.
         self.statusBar().messageChanged.connect(self._show_message_tooltip)
 
+        # Parameter files as tabs beside the programs, with the controller's side (read, compare, commission).
+        self.parameter_tabs = build_parameter_tabs(self)
         self.layouts = LayoutSwitcher(self, self.docks, context.settings)
         menus = WindowMenus(self)
         self.estop_action, self.read_parameters_action = menus.estop_action, menus.read_parameters_action
@@ -231,7 +234,8 @@ class MainWindow(QMainWindow):
         return offer_restore(self.autosave, self)
 
     def closeEvent(self, event: QCloseEvent) -> None:
-        if not self.documents.close_all():  # the user cancelled, or a save failed: the window stays
+        # The user cancelled, or a save failed: the window stays.
+        if not (self.parameter_tabs.close_all() and self.documents.close_all()):
             event.ignore()
             return
         self.jog_panel.stop_all_motion()  # a held jog never outlives the window

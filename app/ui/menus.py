@@ -30,6 +30,7 @@ class WindowMenus(QObject):
         slots_menu = bar.addMenu(self.tr("&Slots"))
         slots_menu.addActions(window.slot_actions.actions)
         slots_menu.addAction(window.docks["slots_dock"].toggleViewAction())
+        self._parameters_menu(bar.addMenu(self.tr("&Parameters")))
         self._toolbars()
         self.view_menu = bar.addMenu(self.tr("&View"))
         for action in window.layouts.actions.values():
@@ -65,6 +66,12 @@ class WindowMenus(QObject):
         menu.addSeparator()
         menu.addAction(self._action(self.tr("Use a &parameter file…"), window.parameter_reader.open_file))
         menu.addAction(self._action(self.tr("&Quit"), window.close, QKeySequence.StandardKey.Quit))
+
+    def _parameters_menu(self, menu: QMenu) -> None:
+        tabs = self._window.parameter_tabs
+        menu.addActions([tabs.open_action, tabs.edit_in_use_action])
+        menu.addSeparator()
+        menu.addActions([tabs.read_action, tabs.commission_action, tabs.restore_action])
 
     def _connection_menu(self, menu: QMenu) -> None:
         window = self._window

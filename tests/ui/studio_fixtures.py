@@ -16,6 +16,7 @@ from app.device.simulator.controller import SimulatedController
 from app.device.simulator.factory import make_controller
 from app.device.simulator.options import ClockKind, SimOptions
 from app.device.simulator.tcp_server import TcpServer
+from app.editor.documents import Choice
 from app.ui.application import build_context, build_window, create_application
 from app.ui.main_window import MainWindow
 from app.ui.settings import Settings
@@ -39,6 +40,7 @@ def open_window(qtbot, tmp_path: Path, connect: str | None = None) -> MainWindow
 def _forget_unsaved(window: MainWindow) -> None:
     for document in window.documents.documents():
         document.set_unsaved(False)  # a question about unsaved programs would block here (tested on its own)
+    window.parameter_tabs.ask_unsaved = lambda _pages: Choice.DISCARD  # and about parameter files
 
 
 def close_window(window: MainWindow) -> None:

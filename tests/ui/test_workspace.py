@@ -204,3 +204,20 @@ def test_the_first_start_fits_the_screen_it_opens_on(qtbot, tmp_path, monkeypatc
         assert window.height() >= window.minimumSizeHint().height()
     finally:
         close_window(window)
+
+
+def test_a_parameter_tab_leaves_the_window_fitting_a_laptop(window: MainWindow) -> None:
+    window.parameter_tabs.edit_in_use()
+    page = window.parameter_tabs.current_page()
+    assert page is not None
+    for layout in Layout:
+        window.layouts.switch_to(layout)
+        _settle()
+        hint = window.minimumSizeHint()
+        assert hint.width() <= 1280 and hint.height() <= 680, (layout, hint)
+    window.resize(*LAPTOP)
+    _settle()
+    assert window.size().toTuple() == LAPTOP
+    assert _fully_shown(page.toolbar) and _fully_shown(page.status)
+    assert page.form.verticalScrollBar().maximum() > 0  # the form scrolls rather than asking for height
+    assert page.raw.isVisible() and page.form.isVisible()
