@@ -31,6 +31,9 @@ def checked_encoding(encoding: str) -> str:
 # --- modes --------------------------------------------------------------------------------------
 POLL_HZ_DEFAULT = 4.0
 UNANSWERED_POLLS_LIMIT = 3  # then the controller is reported not responding
+# After this many unanswered polls on a new link, 0x10 is sent once: file mode, left by a transfer that a
+# lost connection cut off, answers no 0x05 (protocol.md section 2); nothing else takes it out.
+STALE_FILE_MODE_POLLS = 2
 MODE_CONFIRM_TIMEOUT_S = 1.5  # a mode change not shown by 0x05 within this is reported failed
 RESET_TARGET_DEG = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)  # reset drives every joint to 0°
 

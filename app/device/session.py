@@ -90,6 +90,7 @@ class Session(MotionCommands):
         self._poll_outstanding = False
         self._poll_suspended = 0  # jobs that need the line quiet (file mode)
         self._file_text_sent = False  # text written in file mode outside a transfer job (the console's)
+        self._left_stale_file_mode = False  # 0x10 sent once on this link (see _leave_stale_file_mode)
         self._positions = PositionTracker()
         self._trust = TrustWatch()
         self._position_polling = False
@@ -220,6 +221,7 @@ class Session(MotionCommands):
             self._poll_suspended = 0
             self._mode = None
             self._file_text_sent = False
+            self._left_stale_file_mode = False
             self._decoder = Decoder(self._encoding)
         self.log.values_answered(True)  # the mode is not known: debug, run and homing answer `P=`
         self.log.forget()  # nothing sent on the last link will be answered on this one
@@ -367,6 +369,8 @@ class Session(MotionCommands):
                 missed = -1
             self._poll_outstanding = True
             self._send_query(Origin.POLL)  # under the lock: a poll never slips out after suspend_polling
+        if missed == conventions.STALE_FILE_MODE_POLLS:
+            self._leave_stale_file_mode()
         if missed >= 0:
             self._emit(HealthChanged(self._answered, missed))
             if missed >= conventions.UNANSWERED_POLLS_LIMIT and self._state is SessionState.ONLINE:
@@ -492,7 +496,24 @@ class Session(MotionCommands):
         if isinstance(reply, ModeReport):
             return reply.mode
         latest = [m for _, m in self.log.since(asked.mark) if isinstance(m, ModeReport)]
-        return latest[-1].mode if latest else None
+        if latest:
+            return latest[-1].mode
+        if self._leave_stale_file_mode():
+            return self.ask_mode(job, timeout)
+        return None
+
+    def _leave_stale_file_mode(self) -> bool:
+        """A controller that has not answered one 0x05 on this link may be in file mode, left there by a
+        transfer that a lost connection (or a killed application) cut off: 0x05 goes unanswered there and
+        only 0x10 takes it out. Sent once a link, and only then; harmless in any other mode (debug mode
+        would have answered; run and homing mode ignore 0x10 before a pause). True where it was sent."""
+        with self._lock:
+            link = self._link
+            if self._answered or self._left_stale_file_mode or link is None or self._mode is Mode.FILE:
+                return False
+            self._left_stale_file_mode = True
+        link.send(protocol.control(ControlByte.IDLE), Origin.SYSTEM)
+        return True
 
     def query(self, name: str, timeout: float = 1.0) -> Job:
         """`P=NAME`; the job's result is the ValueReply."""

@@ -225,6 +225,28 @@ def test_a_pulled_cable_is_lost_and_the_same_adapter_reconnects(sim) -> None:
     assert session.state is SessionState.ONLINE
 
 
+def test_a_controller_left_in_file_mode_by_a_lost_connection_is_brought_to_idle_on_reconnecting(sim) -> None:
+    session, events, controller = sim.session, sim.events, sim.controller
+    port = session.link.port
+    session.send(b"\x11")  # a transfer begins (file mode) ...
+    assert wait_until(lambda: controller.mode is Mode.FILE)
+    port.cable.unplug()  # ... and the cable is pulled before it ends: nothing takes the controller out
+    assert wait_until(lambda: session.state is SessionState.LOST)
+    port.cable.replug()
+    start = len(events.sent())
+    session.reconnect().result(5)
+    # 0x05 goes unanswered in file mode: after two unanswered polls 0x10 goes out, once, and the mode is known
+    assert wait_until(lambda: session.mode is Mode.IDLE)
+    sent = events.sent()[start:]
+    assert sent.count(b"\x10") == 1 and sent.index(b"\x10") > sent.index(b"\x05")
+    assert controller.mode is Mode.IDLE and session.state is SessionState.ONLINE
+
+
+def test_a_controller_that_answers_sends_no_0x10_on_connecting(sim) -> None:
+    assert sim.session.mode is Mode.IDLE
+    assert b"\x10" not in sim.events.sent()
+
+
 def test_positions_are_polled_while_jogging(sim) -> None:
     from app.device.events import PositionChanged
 

@@ -250,18 +250,17 @@ def test_a_cable_pulled_mid_upload_says_what_the_controller_holds_and_retry_fini
         assert controller.slot(Slot.parameters()).body == previous
         port.cable.replug()
         qtbot.waitUntil(lambda: window.context.session.state is SessionState.ONLINE, timeout=10_000)
-        # The controller was left in file mode, where 0x05 goes unanswered: the mode is not known (the read
-        # of its parameter file on reconnecting fails), and the emergency stop (always offered) is what
-        # takes it out (0x10, and 0x18 as its file enables it).
-        qtbot.waitUntil(lambda: window.parameter_reader.choice_dialog is not None, timeout=10_000)
-        assert controller.mode is Mode.FILE and window.context.session.mode is None
-        window.device_panel.estop.click()
+        # The controller was left in file mode, where 0x05 goes unanswered: the session takes it out with one
+        # 0x10, and the parameter file is read again as on every connect.
 
         def idle() -> bool:
             controller.advance(0.05)  # the controller's time runs while the app waits
             return window.context.session.mode is Mode.IDLE
 
         qtbot.waitUntil(idle, timeout=10_000)
+        assert controller.mode is Mode.IDLE
+        qtbot.waitUntil(lambda: window.parameter_reader.confirmed, timeout=10_000)
+        assert window.parameter_reader.choice_dialog is None
         qtbot.waitUntil(dialog.retry_button.isEnabled, timeout=5000)
         dialog.retry_button.click()
         assert dialog.phase is Phase.WRITING
