@@ -2,6 +2,13 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN" sourcelanguage="en">
 <context>
+    <name>ArmSketch</name>
+    <message>
+        <source>Side view at the power-on pose (J3 −90°, J5 −90°), lengths in mm. Dashed: not to scale.</source>
+        <translation>上电姿态（J3 −90°，J5 −90°）的侧视图，长度单位 mm。虚线：未按比例。</translation>
+    </message>
+</context>
+<context>
     <name>Autosave</name>
     <message>
         <source>Autosave failed ({error}): save your programs yourself.</source>
@@ -56,6 +63,25 @@
     </message>
 </context>
 <context>
+    <name>ChangesTable</name>
+    <message>
+        <source>Key</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>Risk</source>
+        <translation>风险</translation>
+    </message>
+    <message>
+        <source>A key the form does not know: kept as it is.</source>
+        <translation>表单不认识的参数：原样保留。</translation>
+    </message>
+    <message>
+        <source>(missing)</source>
+        <translation>（缺失）</translation>
+    </message>
+</context>
+<context>
     <name>CodeView</name>
     <message>
         <source>Toggle comment</source>
@@ -84,6 +110,192 @@
     <message>
         <source>Line (1–%1):</source>
         <translation>行（1–%1）：</translation>
+    </message>
+</context>
+<context>
+    <name>CommissionDialog</name>
+    <message>
+        <source>Open the &amp;folder</source>
+        <translation>打开文件夹(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Risky changes: tick each one to confirm that you mean it</source>
+        <translation>有风险的修改：请逐项勾选，确认这是您的本意</translation>
+    </message>
+    <message>
+        <source>&amp;Upload to the controller</source>
+        <translation>上传到控制器(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Upload &amp;with these risky changes</source>
+        <translation>连同这些有风险的修改一起上传(&amp;W)</translation>
+    </message>
+    <message>
+        <source>&amp;Retry</source>
+        <translation>重试(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Restore &amp;previous</source>
+        <translation>恢复先前的文件(&amp;P)</translation>
+    </message>
+    <message>
+        <source>C&amp;lose</source>
+        <translation>关闭(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Not connected: connect to a controller first.</source>
+        <translation>未连接：请先连接控制器。</translation>
+    </message>
+    <message>
+        <source>The controller is running a program or homing: file mode would stop it. Stop it first (Idle).</source>
+        <translation>控制器正在运行程序或回零：进入文件模式会中断它。请先停止（空闲）。</translation>
+    </message>
+    <message>
+        <source>Errors in this file: {count} (marked on the form). Fix them before uploading; the first, on line {line}: {message}</source>
+        <translation>此文件有 {count} 个错误（已在表单中标出）。请先改正再上传；第一个在第 {line} 行：{message}</translation>
+    </message>
+    <message>
+        <source>Restore the previous parameter file</source>
+        <translation>恢复先前的参数文件</translation>
+    </message>
+    <message>
+        <source>Upload parameters to the controller</source>
+        <translation>将参数上传到控制器</translation>
+    </message>
+    <message>
+        <source>Not uploaded</source>
+        <translation>未上传</translation>
+    </message>
+    <message>
+        <source>Step 1 of 4: reading the controller&apos;s file</source>
+        <translation>第 1 步（共 4 步）：读取控制器的文件</translation>
+    </message>
+    <message>
+        <source>Reading the controller&apos;s parameter file, to show what the restore changes…</source>
+        <translation>正在读取控制器的参数文件，以显示恢复将改变什么…</translation>
+    </message>
+    <message>
+        <source>Reading the controller&apos;s parameter file, kept as a backup before anything is written…</source>
+        <translation>正在读取控制器的参数文件，在写入任何内容之前保存为备份…</translation>
+    </message>
+    <message>
+        <source>Restoring the backup of {created}: {folder}</source>
+        <translation>恢复 {created} 的备份：{folder}</translation>
+    </message>
+    <message>
+        <source>Backup kept: {folder}</source>
+        <translation>备份已保存：{folder}</translation>
+    </message>
+    <message>
+        <source>Controller now</source>
+        <translation>控制器当前</translation>
+    </message>
+    <message>
+        <source>Step 2 of 4: what changes on the controller</source>
+        <translation>第 2 步（共 4 步）：控制器上将改变的内容</translation>
+    </message>
+    <message>
+        <source>The controller already holds this file: there is nothing to upload.</source>
+        <translation>控制器中已是此文件：无需上传。</translation>
+    </message>
+    <message>
+        <source>No value differs; only comments, spacing or order do. Upload the file all the same?</source>
+        <translation>没有值不同；只有注释、空格或顺序不同。仍然上传此文件吗？</translation>
+    </message>
+    <message>
+        <source>Values that change: {count}; risky (marked, listed first): {risky}. Each risky change needs its own confirmation after Upload.</source>
+        <translation>改变的值：{count} 个；有风险的（已标出，排在最前）：{risky} 个。点击上传后，每个有风险的修改都需要单独确认。</translation>
+    </message>
+    <message>
+        <source>Values that change: {count}; none of them is risky.</source>
+        <translation>改变的值：{count} 个；均无风险。</translation>
+    </message>
+    <message>
+        <source>Step 3 of 4: confirm the risky changes</source>
+        <translation>第 3 步（共 4 步）：确认有风险的修改</translation>
+    </message>
+    <message>
+        <source>These changes can make the arm move in a way it did not before. Tick each one, then upload.</source>
+        <translation>这些修改可能使机械臂以不同于以往的方式运动。请逐项勾选，然后上传。</translation>
+    </message>
+    <message>
+        <source>Step 4 of 4: upload and read-back</source>
+        <translation>第 4 步（共 4 步）：上传并回读</translation>
+    </message>
+    <message>
+        <source>Uploading to INI, then reading it back to compare byte for byte…</source>
+        <translation>正在上传到 INI，然后回读逐字节比较…</translation>
+    </message>
+    <message>
+        <source>Reading the controller&apos;s parameter file failed: {error}. Nothing was written.</source>
+        <translation>读取控制器的参数文件失败：{error}。未写入任何内容。</translation>
+    </message>
+    <message>
+        <source>Verified: the controller holds the previous file again ({length} bytes, read back identical).</source>
+        <translation>已校验：控制器重新保存了先前的文件（{length} 字节，回读一致）。</translation>
+    </message>
+    <message>
+        <source>Verified: the controller holds the new file ({length} bytes, read back identical).</source>
+        <translation>已校验：控制器保存了新文件（{length} 字节，回读一致）。</translation>
+    </message>
+    <message>
+        <source>Done: the robot model, the jog limits and the program checks use this file now</source>
+        <translation>完成：机器人模型、点动限位和程序检查现在都使用此文件</translation>
+    </message>
+    <message>
+        <source>What the controller holds now: the file it held before the restore.</source>
+        <translation>控制器现在保存的是：恢复之前的文件。</translation>
+    </message>
+    <message>
+        <source>What the controller holds now: the backup&apos;s file.</source>
+        <translation>控制器现在保存的是：备份中的文件。</translation>
+    </message>
+    <message>
+        <source>What the controller holds now: its previous parameter file, unchanged.</source>
+        <translation>控制器现在保存的是：先前的参数文件，未改变。</translation>
+    </message>
+    <message>
+        <source>What the controller holds now: the new parameter file.</source>
+        <translation>控制器现在保存的是：新的参数文件。</translation>
+    </message>
+    <message>
+        <source>What the controller holds now: neither file, another one. Restore the previous file before moving the arm.</source>
+        <translation>控制器现在保存的是：既不是旧文件也不是新文件，而是另一个。移动机械臂之前请恢复先前的文件。</translation>
+    </message>
+    <message>
+        <source>What the controller holds now: not known. Once it is connected, retry, or restore the previous file, before moving the arm.</source>
+        <translation>控制器现在保存的内容：未知。连接恢复后，移动机械臂之前请重试或恢复先前的文件。</translation>
+    </message>
+    <message>
+        <source>Backup of {created}</source>
+        <translation>{created} 的备份</translation>
+    </message>
+</context>
+<context>
+    <name>CompareDialog</name>
+    <message>
+        <source>Compare parameter files</source>
+        <translation>比较参数文件</translation>
+    </message>
+    <message>
+        <source>No difference: “{left}” and “{right}” hold the same file.</source>
+        <translation>没有差别：“{left}”和“{right}”是同一个文件。</translation>
+    </message>
+    <message>
+        <source>No value differs between “{left}” and “{right}”; only comments, spacing or order do.</source>
+        <translation>“{left}”和“{right}”之间没有值不同；只有注释、空格或顺序不同。</translation>
+    </message>
+    <message>
+        <source>Changes from “{left}” to “{right}”: {count}; risky (marked, listed first): {risky}.</source>
+        <translation>从“{left}”到“{right}”的修改：{count} 个；有风险的（已标出，排在最前）：{risky} 个。</translation>
+    </message>
+    <message>
+        <source>Changes from “{left}” to “{right}”: {count}; none of them is risky.</source>
+        <translation>从“{left}”到“{right}”的修改：{count} 个；均无风险。</translation>
+    </message>
+    <message>
+        <source>C&amp;lose</source>
+        <translation>关闭(&amp;L)</translation>
     </message>
 </context>
 <context>
@@ -523,8 +735,12 @@
         <translation>（无）</translation>
     </message>
     <message>
-        <source>Programs ({patterns});;All files (*)</source>
-        <translation>程序 ({patterns});;所有文件 (*)</translation>
+        <source>Programs ({patterns})</source>
+        <translation>程序 ({patterns})</translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation>所有文件 (*)</translation>
     </message>
     <message>
         <source>Not saved yet</source>
@@ -541,6 +757,25 @@
     <message>
         <source>Program file</source>
         <translation>程序文件</translation>
+    </message>
+</context>
+<context>
+    <name>FieldEditor</name>
+    <message>
+        <source>default {value}</source>
+        <translation>默认 {value}</translation>
+    </message>
+    <message>
+        <source>Risky change: {consequence}</source>
+        <translation>有风险的修改：{consequence}</translation>
+    </message>
+    <message>
+        <source>missing</source>
+        <translation>缺失</translation>
+    </message>
+    <message>
+        <source>invalid: {value}</source>
+        <translation>无效：{value}</translation>
     </message>
 </context>
 <context>
@@ -915,6 +1150,25 @@
     </message>
 </context>
 <context>
+    <name>LimitBar</name>
+    <message>
+        <source>?</source>
+        <translation>?</translation>
+    </message>
+    <message>
+        <source>Soft limits {negative} … {positive}, power-on angle {power_on}</source>
+        <translation>软件限位 {negative} … {positive}，上电角度 {power_on}</translation>
+    </message>
+    <message>
+        <source>The negative limit must be below the positive limit.</source>
+        <translation>负限位必须小于正限位。</translation>
+    </message>
+    <message>
+        <source>The power-on angle lies outside the soft limits.</source>
+        <translation>上电角度超出软件限位。</translation>
+    </message>
+</context>
+<context>
     <name>LogFolderOpener</name>
     <message>
         <source>Open log folder</source>
@@ -1113,6 +1367,154 @@ Controller firmware: {firmware}</source>
     </message>
 </context>
 <context>
+    <name>NumberEditor</name>
+    <message>
+        <source>missing</source>
+        <translation>缺失</translation>
+    </message>
+</context>
+<context>
+    <name>ParameterControllerIO</name>
+    <message>
+        <source>Not connected: connect to a controller first.</source>
+        <translation>未连接：请先连接控制器。</translation>
+    </message>
+    <message>
+        <source>Reading the controller&apos;s parameter file failed: {error}</source>
+        <translation>读取控制器的参数文件失败：{error}</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>控制器</translation>
+    </message>
+    <message>
+        <source>Compare with a parameter file</source>
+        <translation>与参数文件比较</translation>
+    </message>
+    <message>
+        <source>Parameter files (*.ini *.INI);;All files (*)</source>
+        <translation>参数文件 (*.ini *.INI);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>{file} cannot be read: {error}</source>
+        <translation>无法读取 {file}：{error}</translation>
+    </message>
+    <message>
+        <source>There is no backup of the controller&apos;s parameter file yet in {folder}: one is kept each time a file is uploaded from the parameter form.</source>
+        <translation>{folder} 中还没有控制器参数文件的备份：每次从参数表单上传文件时都会保存一份。</translation>
+    </message>
+    <message>
+        <source>The newest backup cannot be used: {error}</source>
+        <translation>最新的备份无法使用：{error}</translation>
+    </message>
+    <message>
+        <source>Backup of {created}</source>
+        <translation>{created} 的备份</translation>
+    </message>
+    <message>
+        <source>The newest backup, {folder}, holds no parameter file.</source>
+        <translation>最新的备份 {folder} 中没有参数文件。</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>参数</translation>
+    </message>
+</context>
+<context>
+    <name>ParameterForm</name>
+    <message>
+        <source>Click a field to read what it means.</source>
+        <translation>点击一个字段查看其含义。</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>文件</translation>
+    </message>
+    <message>
+        <source>Work it out from motor steps, driver microsteps and gear ratio</source>
+        <translation>由电机步数、驱动器细分和减速比计算</translation>
+    </message>
+    <message>
+        <source>Power-on angles and soft limits</source>
+        <translation>上电角度和软件限位</translation>
+    </message>
+    <message>
+        <source>Other keys</source>
+        <translation>其他参数</translation>
+    </message>
+    <message>
+        <source>Kept as they are; edit them in the raw view.</source>
+        <translation>原样保留；可在原始文本视图中编辑。</translation>
+    </message>
+    <message>
+        <source>line {line}: {code}: {message}</source>
+        <translation>第 {line} 行：{code}：{message}</translation>
+    </message>
+    <message>
+        <source>VE = _vpp·_vp/100 = {ve} pulses/s</source>
+        <translation>VE = _vpp·_vp/100 = {ve} 脉冲/秒</translation>
+    </message>
+    <message>
+        <source>J{joint} {speed} °/s</source>
+        <translation>J{joint} {speed} °/s</translation>
+    </message>
+</context>
+<context>
+    <name>ParameterPage</name>
+    <message>
+        <source>Save</source>
+        <translation>保存</translation>
+    </message>
+    <message>
+        <source>Save as…</source>
+        <translation>另存为…</translation>
+    </message>
+    <message>
+        <source>Read from controller</source>
+        <translation>从控制器读取</translation>
+    </message>
+    <message>
+        <source>A file…</source>
+        <translation>文件…</translation>
+    </message>
+    <message>
+        <source>The controller</source>
+        <translation>控制器</translation>
+    </message>
+    <message>
+        <source>Compare with</source>
+        <translation>比较</translation>
+    </message>
+    <message>
+        <source>Upload to controller…</source>
+        <translation>上传到控制器…</translation>
+    </message>
+    <message>
+        <source>Errors: {errors}, warnings: {warnings}. Upload refused until the errors are mended.</source>
+        <translation>错误：{errors}，警告：{warnings}。改正错误之前不能上传。</translation>
+    </message>
+    <message>
+        <source>Warnings: {warnings}, no errors.</source>
+        <translation>警告：{warnings}，没有错误。</translation>
+    </message>
+    <message>
+        <source>No problems found.</source>
+        <translation>未发现问题。</translation>
+    </message>
+    <message>
+        <source>Not connected: connect to a controller first</source>
+        <translation>未连接：请先连接控制器</translation>
+    </message>
+    <message>
+        <source>The file has errors ({errors}): mend them before uploading</source>
+        <translation>文件有错误（{errors} 个）：上传前请先改正</translation>
+    </message>
+    <message>
+        <source>Back up the controller&apos;s file, show the changes, upload and verify</source>
+        <translation>备份控制器的文件，显示修改，上传并校验</translation>
+    </message>
+</context>
+<context>
     <name>ParameterSourceLabel</name>
     <message>
         <source>The connected controller&apos;s own parameter file, read at {time}</source>
@@ -1157,6 +1559,97 @@ Controller firmware: {firmware}</source>
     <message>
         <source>Parameters: {what}</source>
         <translation>参数：{what}</translation>
+    </message>
+</context>
+<context>
+    <name>ParameterTabs</name>
+    <message>
+        <source>&amp;Open parameter file…</source>
+        <translation>打开参数文件(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>&amp;Edit the parameters in use</source>
+        <translation>编辑正在使用的参数(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Read from controller</source>
+        <translation>从控制器读取(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Commission to controller…</source>
+        <translation>下发到控制器(&amp;C)…</translation>
+    </message>
+    <message>
+        <source>Re&amp;store previous parameters…</source>
+        <translation>恢复先前的参数(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>Parameter files (*.ini *.INI)</source>
+        <translation>参数文件 (*.ini *.INI)</translation>
+    </message>
+    <message>
+        <source>Open parameter file</source>
+        <translation>打开参数文件</translation>
+    </message>
+    <message>
+        <source>The file {path} does not exist (any more).</source>
+        <translation>文件 {path} 不存在（已被移走或删除）。</translation>
+    </message>
+    <message>
+        <source>Cannot open {path}: {reason}</source>
+        <translation>无法打开 {path}：{reason}</translation>
+    </message>
+    <message>
+        <source>The file of the parameters in use is not known: open it from disk.</source>
+        <translation>正在使用的参数来自哪个文件未知：请从磁盘打开。</translation>
+    </message>
+    <message>
+        <source>Controller parameters</source>
+        <translation>控制器参数</translation>
+    </message>
+    <message>
+        <source>Vendor example</source>
+        <translation>厂家示例</translation>
+    </message>
+    <message>
+        <source>Save parameter file as</source>
+        <translation>参数文件另存为</translation>
+    </message>
+    <message>
+        <source>Not saved to {path}: {reason}</source>
+        <translation>未保存到 {path}：{reason}</translation>
+    </message>
+    <message>
+        <source>{name} has unsaved changes. Save them?</source>
+        <translation>{name} 有未保存的修改。是否保存？</translation>
+    </message>
+    <message>
+        <source>These parameter files have unsaved changes. Save them?</source>
+        <translation>这些参数文件有未保存的修改。是否保存？</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>未保存的修改</translation>
+    </message>
+    <message>
+        <source>Replace the unsaved changes of {name} with the controller&apos;s file?</source>
+        <translation>用控制器的文件替换 {name} 中未保存的修改吗？</translation>
+    </message>
+    <message>
+        <source>Not saved yet</source>
+        <translation>尚未保存</translation>
+    </message>
+    <message>
+        <source>Parameter file: {where}</source>
+        <translation>参数文件：{where}</translation>
+    </message>
+    <message>
+        <source>Parameter file</source>
+        <translation>参数文件</translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation>所有文件 (*)</translation>
     </message>
 </context>
 <context>
@@ -1274,6 +1767,124 @@ Controller firmware: {firmware}</source>
     <message>
         <source>Fix all like it in the file</source>
         <translation>修复文件中所有同类问题</translation>
+    </message>
+</context>
+<context>
+    <name>PulsesHelper</name>
+    <message>
+        <source>Pulses per revolution of J{joint}</source>
+        <translation>J{joint} 每圈脉冲数</translation>
+    </message>
+    <message>
+        <source>The pulses the controller sends for one turn of the joint: motor steps per turn × driver microsteps × gear ratio.</source>
+        <translation>关节转一圈控制器发出的脉冲数：电机每圈步数 × 驱动器细分 × 减速比。</translation>
+    </message>
+    <message>
+        <source>e.g. 200</source>
+        <translation>例如 200</translation>
+    </message>
+    <message>
+        <source>Full steps per motor turn: 200 for a 1.8° motor</source>
+        <translation>电机每圈整步数：1.8° 电机为 200</translation>
+    </message>
+    <message>
+        <source>e.g. 16</source>
+        <translation>例如 16</translation>
+    </message>
+    <message>
+        <source>The microstep setting of the driver</source>
+        <translation>驱动器的细分设置</translation>
+    </message>
+    <message>
+        <source>e.g. 50 or 50.5</source>
+        <translation>例如 50 或 50.5</translation>
+    </message>
+    <message>
+        <source>Motor turns per turn of the joint</source>
+        <translation>关节转一圈电机转的圈数</translation>
+    </message>
+    <message>
+        <source>{pulses} pulses/rev</source>
+        <translation>{pulses} 脉冲/圈</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>未知</translation>
+    </message>
+    <message>
+        <source>Motor steps per turn:</source>
+        <translation>电机每圈步数：</translation>
+    </message>
+    <message>
+        <source>Driver microsteps:</source>
+        <translation>驱动器细分：</translation>
+    </message>
+    <message>
+        <source>Gear ratio:</source>
+        <translation>减速比：</translation>
+    </message>
+    <message>
+        <source>Pulses per revolution:</source>
+        <translation>每圈脉冲数：</translation>
+    </message>
+    <message>
+        <source>In the file now:</source>
+        <translation>文件中当前值：</translation>
+    </message>
+    <message>
+        <source>motor steps per turn</source>
+        <translation>电机每圈步数</translation>
+    </message>
+    <message>
+        <source>driver microsteps</source>
+        <translation>驱动器细分</translation>
+    </message>
+    <message>
+        <source>gear ratio</source>
+        <translation>减速比</translation>
+    </message>
+    <message>
+        <source>Enter the {name}.</source>
+        <translation>请输入{name}。</translation>
+    </message>
+    <message>
+        <source>The {name} must be a number above zero, not “{text}”.</source>
+        <translation>{name}必须是大于零的数，而不是“{text}”。</translation>
+    </message>
+    <message>
+        <source>Pulses per revolution must be whole: {product} = {pulses}. Choose microsteps that give a whole number with this gear ratio.</source>
+        <translation>每圈脉冲数必须是整数：{product} = {pulses}。请选择与此减速比相乘得到整数的细分。</translation>
+    </message>
+    <message>
+        <source>{product} = {pulses}, the same as in the file.</source>
+        <translation>{product} = {pulses}，与文件中相同。</translation>
+    </message>
+    <message>
+        <source>{product} = {pulses}.</source>
+        <translation>{product} = {pulses}。</translation>
+    </message>
+</context>
+<context>
+    <name>ReadBox</name>
+    <message>
+        <source>Read the controller&apos;s parameters</source>
+        <translation>读取控制器的参数</translation>
+    </message>
+    <message>
+        <source>Reading the controller&apos;s parameter file…</source>
+        <translation>正在读取控制器的参数文件…</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>取消(&amp;C)</translation>
+    </message>
+    <message>
+        <source>C&amp;lose</source>
+        <translation>关闭(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Reading the controller&apos;s parameter file… {count} bytes</source>
+        <translation>正在读取控制器的参数文件… {count} 字节</translation>
     </message>
 </context>
 <context>
@@ -2080,6 +2691,10 @@ Controller firmware: {firmware}</source>
     <message>
         <source>&amp;Slots</source>
         <translation>文件槽(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Parameters</source>
+        <translation>参数(&amp;P)</translation>
     </message>
     <message>
         <source>&amp;View</source>
