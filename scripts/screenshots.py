@@ -147,7 +147,54 @@ def shoot_editor(name: str) -> None:
     print(OUT / name)
 
 
+def shoot_parameters(name: str, dialog_name: str) -> None:
+    """The parameter form at 1366x768: the controller's file opened from the Parameters menu, J2's positive
+    soft limit widened (risky, marked amber) and a full-width digit typed into _vp (R003 on its field); then
+    the commissioning dialog's review of a widened limit and a flipped motor."""
+    from app.ui.layouts import Layout
+
+    app = create_application(sys.argv)
+    with tempfile.TemporaryDirectory() as home:
+        settings = Settings(QSettings(str(Path(home) / "settings.ini"), QSettings.Format.IniFormat))
+        context = build_context(settings)
+        window = build_window(context, None, Path(home) / "autosave")
+        window.move(0, 0)
+        window.resize(1366, 697)
+        window.show()
+        window.layouts.switch_to(Layout.PROGRAM)
+        window.connection.connect_port(PortInfo(f"sim://?state={home}", "Simulated controller"), "gbk")
+        settle(app, 2.0)
+        page = window.parameter_tabs.edit_in_use()
+        assert page is not None
+        page.file.set_value("_sLp1", "100")
+        page.file.set_value("_vp", "１0")
+        page.form.editor("_sLp1").line_edit.setFocus()
+        settle(app, 1.0)
+        grab_window(app, window, name)
+        page.file.set_value("_vp", "10")
+        page.file.set_value("_dir6", "1")
+        window.parameter_tabs.commission(page)
+        settle(app, 4.0)
+        dialog = window.parameter_tabs.controller_io.dialog
+        if dialog is not None:
+            dialog.grab().save(str(OUT / dialog_name))
+            print(OUT / dialog_name)
+            dialog.reject()
+        page.file.set_raw_text(page.file.baseline.text())
+        close(window)
+        context.session.close()
+
+
+def grab_window(app: QApplication, window, name: str) -> None:
+    frame = window.frameGeometry()
+    app.primaryScreen().grabWindow(0, frame.x(), frame.y(), frame.width(), frame.height()).save(str(OUT / name))
+    print(OUT / name)
+
+
 if __name__ == "__main__":
+    if sys.argv[1:] == ["parameters"]:
+        shoot_parameters("parameters-1366x768.png", "commission-review.png")
+        sys.exit(0)
     if sys.argv[1:] == ["laptop"]:
         shoot_laptop("main-window-1366x768.png")
         shoot_editor("editor-1366x768.png")
