@@ -1,10 +1,11 @@
 """Commissioning a parameter file: back up the controller's own, show what changes, upload, prove it arrived.
 
 Three jobs, each on the session's worker thread. `prepare_commissioning` reads the controller's INI
-(idle only, twice and compared, as on connect), keeps it as a timestamped backup folder and lists the
-changes by key, risky ones first. `commission` uploads the new body to INI and reads it back byte for
-byte; `restore_previous` does the same with a backup's file. A failure says what failed and what the
-controller holds now (ControllerFileState), found by reading INI again where the line is still open.
+(idle or debug mode, twice and compared, as on connect), keeps it as a timestamped backup folder and
+lists the changes by key, risky ones first. `commission` uploads the new body to INI and reads it back
+byte for byte; `restore_previous` does the same with a backup's file. A failure says what failed and
+what the controller holds now (ControllerFileState), found by reading INI again where the line is still
+open.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from app.device.controller_parameters import read_parameter_body
 from app.device.events import JobKind, SessionState
 from app.device.file_transfer import file_mode, read_slot, write_slot
 from app.device.jobs import Job, JobCancelled, JobFailed
+from app.device.messages import Mode
 from app.device.protocol import Slot
 from app.findings import Finding, Text
 from app.robot.params.document import KeyChange, ParamDocument
@@ -145,14 +147,14 @@ def wire_body(new: ParamDocument, encoding: str) -> bytes:
 def prepare_commissioning(
     session: Session, new: ParamDocument, backup_parent: Path, firmware: str | None
 ) -> Job:
-    """Read the controller's parameter file (idle only, twice and compared), write it as a backup folder
-    `backup_parent/backup-YYYYmmdd-HHMMSS` (one entry, INI, with `firmware`), and compare: the job's
-    result is Prepared. Raises CommissionRefused at once for a `new` that must not be sent."""
+    """Read the controller's parameter file (idle or debug mode, twice and compared), write it as a backup
+    folder `backup_parent/backup-YYYYmmdd-HHMMSS` (one entry, INI, with `firmware`), and compare: the
+    job's result is Prepared. Raises CommissionRefused at once for a `new` that must not be sent."""
     wire_body(new, session.encoding)
     parent = Path(backup_parent)
 
     def work(job: Job) -> Prepared:
-        body = read_parameter_body(session, job)
+        body = read_parameter_body(session, job, (Mode.IDLE, Mode.DEBUG))  # back to debug afterwards
         made = write_backup(
             new_backup_folder(parent), {Slot.parameters(): body}, firmware, None, session.encoding
         )

@@ -13,9 +13,9 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from app.device import conventions, protocol
-from app.device.events import JobKind
+from app.device.events import JobKind, SessionState
 from app.device.file_transfer import read_slot
-from app.device.jobs import Job, JobFailed
+from app.device.jobs import Job, JobCancelled, JobFailed
 from app.device.messages import Message, Mode, Unknown
 from app.device.protocol import Slot
 from app.findings import Text
@@ -25,6 +25,7 @@ from app.robot.params.usable import UnusableParameters, usable_parameters
 
 if TYPE_CHECKING:
     from app.device.session import Session
+
 
 @dataclass(frozen=True, slots=True)
 class ControllerParameters:
@@ -43,6 +44,17 @@ def read_parameters(session: Session) -> Job:
     return session.submit(JobKind.READ_PARAMETERS, lambda job: _read_parameters(session, job))
 
 
+def read_parameter_file(session: Session) -> Job:
+    """Read the controller's parameter file for editing: the job's result is its ParamDocument whatever it
+    holds, errors too (a broken file is opened to be mended); nothing else takes it in use. Fails, saying
+    why, as the read on connect does for a controller that is not idle or sends nothing."""
+
+    def work(job: Job) -> ParamDocument:
+        return ParamDocument.from_bytes(read_parameter_body(session, job), session.encoding)
+
+    return session.submit(JobKind.READ_PARAMETERS, work)
+
+
 def _read_parameters(session: Session, job: Job) -> ControllerParameters:
     body = read_parameter_body(session, job)
     document = ParamDocument.from_bytes(body, session.encoding)
@@ -55,9 +67,26 @@ def _read_parameters(session: Session, job: Job) -> ControllerParameters:
     return ControllerParameters(document, parameters, time.time())
 
 
-def read_parameter_body(session: Session, job: Job) -> bytes:
+def read_parameter_body(session: Session, job: Job, modes: tuple[Mode, ...] = (Mode.IDLE,)) -> bytes:
     """Inside a job: the controller's parameter file as it stores it, read twice and compared, only while
-    it is idle; JobFailed saying why otherwise (or where it sends nothing). Its content is not checked."""
+    it is in one of `modes` (idle: on connect; commissioning, which uploads from debug mode anyway, adds
+    debug); JobFailed saying why otherwise (or where it sends nothing). Its content is not checked."""
+    try:
+        return _read_parameter_body(session, job, modes)
+    except JobCancelled:
+        if session.state is not SessionState.LOST:
+            raise
+        # The loss cancelled the job: say what happened, not that someone cancelled it.
+        raise JobFailed(
+            Text(
+                "the connection was lost while reading the controller's parameter file (nothing was written "
+                "to it): read it again once the connection is back",
+                "读取控制器的参数文件时连接中断（未向其写入任何内容）：连接恢复后请重新读取",
+            )
+        ) from None
+
+
+def _read_parameter_body(session: Session, job: Job, modes: tuple[Mode, ...]) -> bytes:
     mode = session.ask_mode(job)
     if mode is None:
         raise JobFailed(
@@ -66,13 +95,17 @@ def read_parameter_body(session: Session, job: Job) -> bytes:
                 "控制器不应答 0x05，无法读取其参数文件",
             )
         )
-    if mode is not Mode.IDLE:
+    if mode not in modes:
         name = mode.name.lower()
+        while_en, while_zh = (
+            ("idle or in debug mode", "空闲或调试模式") if Mode.DEBUG in modes else ("idle", "空闲模式")
+        )
         raise JobFailed(
             Text(
-                f"the controller is in {name} mode: its parameter file is read only while it is idle "
+                f"the controller is in {name} mode: its parameter file is read only while it is {while_en} "
                 "(bring it to idle, then retry)",
-                f"控制器处于 {mode.name} 模式：只有在空闲模式下才能读取参数文件（请先切换到空闲模式再重试）",
+                f"控制器处于 {mode.name} 模式：只有在{while_zh}下才能读取参数文件"
+                "（请先切换到空闲模式再重试）",
             )
         )
     # Read twice: a byte lost or changed on the line can turn a file that passes every check into one

@@ -223,3 +223,12 @@ def test_commission_in_run_mode_is_refused_and_the_file_untouched(sim) -> None:
     assert failure.value.state is ControllerFileState.PREVIOUS
     assert "still holds its previous parameter file (nothing was sent)" in str(failure.value)
     assert b"WR=" not in sim.events.sent() and sim.controller.mode is Mode.RUN
+
+
+def test_prepare_in_debug_mode_reads_the_file_and_returns_to_debug(sim, tmp_path) -> None:
+    # The jog pad leaves the controller in debug mode; the upload goes from there too.
+    session = sim.session
+    session.set_mode(Mode.DEBUG).result(5)
+    prepared = _prepare(sim, tmp_path, parameter_file(NEW))
+    assert prepared.backup.bodies[Slot.parameters()] == _ini(sim) and prepared.changes
+    assert wait_until(lambda: session.mode is Mode.DEBUG and sim.controller.mode is Mode.DEBUG)

@@ -120,3 +120,18 @@ def test_two_reads_that_differ_are_refused(tmp_path, monkeypatch) -> None:
         assert wait_until(lambda: sim.controller.mode is Mode.IDLE)  # file mode left all the same
     finally:
         sim.session.close()
+
+
+def test_a_connection_lost_during_the_read_is_named_not_taken_for_a_cancel(tmp_path) -> None:
+    # 900 bytes both ways: the polls, the request and part of the first read of the 1,546-byte file.
+    url = sim_url(
+        sim_state(tmp_path, parameter_file({}).body_bytes()), "clock=manual", "disconnect_after=900"
+    )
+    sim = connected_session(url)
+    try:
+        with pytest.raises(JobFailed, match="connection was lost while reading") as failure:
+            read_parameters(sim.session).result(10)
+        assert "nothing was written" in str(failure.value)
+        assert "连接中断" in failure.value.text.zh and "取消" not in failure.value.text.zh
+    finally:
+        sim.session.close()
