@@ -21,7 +21,7 @@ from PySide6.QtWidgets import (
 )
 
 from app.device.backup import FOLDER_PREFIX, Backup, BackupError, load_backup
-from app.device.controller_parameters import ControllerParameters, read_parameters
+from app.device.controller_parameters import read_parameter_file
 from app.device.events import JobFinished
 from app.robot.params.document import ParamDocument
 from app.ui.context import StudioContext
@@ -135,8 +135,9 @@ class ParameterControllerIO(QObject):
 
     # --- reading -------------------------------------------------------------------------------------
     def read(self, on_read: Callable[[ParamDocument], None]) -> None:
-        """Read the controller's parameter file (twice, compared) and hand it to `on_read`; ignored while a
-        read is under way."""
+        """Read the controller's parameter file (twice, compared) and hand it to `on_read`, whatever it holds
+        (a file with errors opens to be mended; the robot model keeps what it uses); ignored while a read is
+        under way."""
         if self.reader.running:
             return
         box = self._new_read_box()
@@ -144,7 +145,7 @@ class ParameterControllerIO(QObject):
             box.show_failure(self.tr("Not connected: connect to a controller first."))
             return
         self._on_read = on_read
-        self.reader.follow(read_parameters(self._context.session))
+        self.reader.follow(read_parameter_file(self._context.session))
         box.cancel_button.clicked.connect(self.reader.cancel)
 
     def _new_read_box(self) -> ReadBox:
@@ -173,9 +174,9 @@ class ParameterControllerIO(QObject):
         if box is not None:
             box.running = False
             box.close()
-        result: ControllerParameters = job.result(0)
+        document: ParamDocument = job.result(0)
         if on_read is not None:
-            on_read(result.document)
+            on_read(document)
 
     # --- comparing -----------------------------------------------------------------------------------
     def compare_with_controller(self, doc: ParamDocument, title: str) -> None:
