@@ -4,7 +4,7 @@ first and marked with their consequence; the table is shared with the commission
 from __future__ import annotations
 
 from PySide6.QtCore import Qt, Slot
-from PySide6.QtGui import QBrush, QColor
+from PySide6.QtGui import QBrush, QColor, QShowEvent
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QDialog,
@@ -76,6 +76,12 @@ class ChangesTable(QTableWidget):
 
     @Slot()
     def _fit_rows(self, *_args: object) -> None:
+        self.resizeRowsToContents()
+
+    def showEvent(self, event: QShowEvent) -> None:
+        # Filled while hidden (the commissioning dialog's table, during the read), the rows were fitted to
+        # the hidden table's narrow columns: a one-line consequence stood in a row hundreds of pixels high.
+        super().showEvent(event)
         self.resizeRowsToContents()
 
     def _value(self, text: str | None) -> QTableWidgetItem:
