@@ -56,6 +56,9 @@ CARTESIAN_JOG_DEG_S = 45.0  # at VP 100 %
 
 # --- files --------------------------------------------------------------------------------------
 FILE_TIMEOUT_S = 2.0  # a header or body that stops arriving this long is dropped with ERR timeout
+# A link that ended in file mode may have cut a body: nothing goes out on the next link until this long
+# after, or its first polls would be body bytes (bytes still in the adapter's buffer: the margin).
+FILE_CUT_QUIET_S = FILE_TIMEOUT_S + 1.0
 RUN_SLOTS = range(0, 121)  # T_0 … T_120
 PARAMETER_READ_MAX_BYTES = 16_384  # asked of `WR=P,n`: the controller sends min(n, stored length)
 SLOT_READ_MAX_BYTES = 65_536  # asked of a run or homing slot by a backup: more than a program holds

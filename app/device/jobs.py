@@ -63,6 +63,12 @@ class Job:
         if self._cancel.is_set():
             raise JobCancelled(Text(f"{self.kind.value} cancelled", "已取消"))
 
+    def pause(self, seconds: float) -> None:
+        """Inside the job: wait `seconds` (none where it is 0 or less), JobCancelled as soon as cancelled."""
+        if seconds > 0:
+            self._cancel.wait(seconds)
+        self.check_cancelled()
+
     def result(self, timeout: float | None = None) -> Any:
         """For worker threads and tests only: wait for the outcome (raises what the job raised)."""
         return self.future.result(timeout)

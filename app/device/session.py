@@ -91,6 +91,7 @@ class Session(MotionCommands):
         self._poll_suspended = 0  # jobs that need the line quiet (file mode)
         self._file_text_sent = False  # text written in file mode outside a transfer job (the console's)
         self._left_stale_file_mode = False  # 0x10 sent once on this link (see _leave_stale_file_mode)
+        self._file_cut_at: float | None = None  # when a link last ended in file mode (see _await_cut_body)
         self._positions = PositionTracker()
         self._trust = TrustWatch()
         self._position_polling = False
@@ -172,10 +173,11 @@ class Session(MotionCommands):
             self._url = url
             self._encoding = encoding or self._options.encoding
             self._decoder = Decoder(self._encoding)
-        return self._jobs.submit(JobKind.CONNECT, lambda job: self._open(url))
+        return self._jobs.submit(JobKind.CONNECT, lambda job: self._open(job, url))
 
-    def _open(self, url: str) -> None:
+    def _open(self, job: Job, url: str) -> None:
         self._await_closed()
+        self._await_cut_body(job)
         try:
             port = open_serial(url)
         except LinkError as exc:
@@ -192,6 +194,7 @@ class Session(MotionCommands):
             if port is None or self._state is not SessionState.LOST:
                 raise JobFailed(Text("nothing to reconnect", "没有可重连的端口"))
             self._await_closed()
+            self._await_cut_body(job)
             try:
                 if device is not None and device != port.port:
                     port.port = device
@@ -242,6 +245,7 @@ class Session(MotionCommands):
         """Stop using the link at once. Its threads end and the port closes on a closer thread, so the
         caller (the GUI thread) never waits on the port; the next open waits for that first."""
         link, self._link = self._link, None
+        self._note_link_end()
         self._set_mode(None)
         if link is not None:
             closer = threading.Thread(target=link.close, name="link-close", daemon=True)
@@ -252,6 +256,21 @@ class Session(MotionCommands):
         closer = self._closer
         if closer is not None:
             closer.join(timeout)
+
+    def _note_link_end(self) -> None:
+        with self._lock:
+            if self._mode is Mode.FILE:
+                self._file_cut_at = time.monotonic()
+
+    def _await_cut_body(self, job: Job) -> None:
+        """Inside a connect job, before the port opens: where the last link ended in file mode (a transfer
+        cut by a lost port or a disconnect), wait until the controller has dropped a body it may have been
+        receiving (ERR timeout, protocol.md section 4). Until then every byte is a body byte: the polls of
+        the new link, and the 0x10 of _leave_stale_file_mode, would keep the transfer alive and at last be
+        stored in the slot as its end."""
+        cut = self._file_cut_at
+        if cut is not None:
+            job.pause(cut + conventions.FILE_CUT_QUIET_S - time.monotonic())
 
     def close(self) -> None:
         """End the session for good: port closed, threads stopped (bounded in time)."""
@@ -266,6 +285,7 @@ class Session(MotionCommands):
         with self._lock:
             if self._state.is_open:
                 self._link = None
+                self._note_link_end()
                 self._set_mode(None)
                 self._set_state(SessionState.LOST, reason)
         self._jobs.cancel_all()  # after the state: a job cancelled by the loss finds it LOST and says so

@@ -242,6 +242,29 @@ def test_a_controller_left_in_file_mode_by_a_lost_connection_is_brought_to_idle_
     assert controller.mode is Mode.IDLE and session.state is SessionState.ONLINE
 
 
+def test_a_link_cut_in_mid_upload_waits_for_the_controller_to_drop_the_body_before_reconnecting(
+    tmp_path,
+) -> None:
+    # The controller's own clock runs (no manual clock): it drops the cut body FILE_TIMEOUT_S after its
+    # last byte. A poll sent sooner on the new link would be a body byte, keeping the transfer alive and
+    # in the end storing 0x05 bytes (and the stale-mode 0x10) in the slot.
+    bench = connected_session(f"sim://?state={tmp_path}&disconnect_after=700")
+    session, controller = bench.session, bench.controller
+    port = session.link.port
+    try:
+        with pytest.raises(JobFailed, match="connection was lost during the upload"):
+            upload(session, Slot.run(1), "long", "G00 J1=0\n" * 300).result(10)  # 3,000 bytes
+        assert 100 < controller.bytes_received < 700
+        assert wait_until(lambda: not port.is_open)  # the lost link's reader closes it
+        port.cable.replug()
+        session.reconnect().result(10)
+        assert wait_until(lambda: session.mode is Mode.IDLE, timeout=10)
+        assert controller.mode is Mode.IDLE and controller.slot(Slot.run(1)) is None
+        assert session.state is SessionState.ONLINE
+    finally:
+        session.close()
+
+
 def test_a_controller_that_answers_sends_no_0x10_on_connecting(sim) -> None:
     assert sim.session.mode is Mode.IDLE
     assert b"\x10" not in sim.events.sent()
