@@ -5,7 +5,7 @@ from __future__ import annotations
 import html
 
 from PySide6.QtCore import QEvent, QObject, QRectF, Qt, QTimer, Signal, Slot
-from PySide6.QtGui import QColor, QPainter, QPaintEvent, QPen
+from PySide6.QtGui import QColor, QFocusEvent, QPainter, QPaintEvent, QPen, QWheelEvent
 from PySide6.QtWidgets import (
     QComboBox,
     QGridLayout,
@@ -76,6 +76,7 @@ class FieldEditor(QWidget):
         self._lang = lang
         self._findings: list[Finding] = []
         self._risk: RiskyChange | None = None
+        self.focus_reason = Qt.FocusReason.OtherFocusReason  # how the input last took the focus
         self._meaning = info.meaning.pick(lang)
         label = html.escape(info.label.pick(lang))
         self.name_label = QLabel(f'{label} <span style="{_GREY} font-size: small;">{info.key}</span>', self)
@@ -153,6 +154,8 @@ class FieldEditor(QWidget):
     # --- internals -------------------------------------------------------------------------------
     def eventFilter(self, watched: QObject, event: QEvent) -> bool:
         if watched is self.input and event.type() == QEvent.Type.FocusIn:
+            assert isinstance(event, QFocusEvent)
+            self.focus_reason = event.reason()
             self.focused.emit(self.key)
         return super().eventFilter(watched, event)
 
@@ -219,9 +222,10 @@ class FieldEditor(QWidget):
         box.addWidget(self.name_label)
         row = QHBoxLayout()
         row.setSpacing(4)
-        row.addWidget(self.frame, 1)
+        row.addWidget(self.frame)  # the input's width: a risky mark's frame hugs it, the unit beside it
         row.addWidget(self.unit_label)
         row.addLayout(self.buttons)
+        row.addStretch(1)
         box.addLayout(row)
         box.addWidget(self.details)
         box.addWidget(self.problem)
@@ -261,6 +265,11 @@ class NumberEditor(FieldEditor):
             self.line_edit.setCursorPosition(min(position, len(shown)))
         else:
             self.line_edit.setText(shown)
+
+    def flush(self) -> None:
+        """Hand on a value still waiting for its pause at once."""
+        if self._pause.isActive():
+            self._hand_on()
 
     def enter(self, text: str) -> None:
         """Put a value in as if typed and confirmed (the pulses helper's result)."""
@@ -332,7 +341,7 @@ class FlagEditor(FieldEditor):
     wide_input = True
 
     def _make_input(self) -> QWidget:
-        self.combo = QComboBox(self)
+        self.combo = WheelSafeCombo(self)
         self.combo.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
         self.combo.setMinimumContentsLength(16)
         self.combo.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Fixed)
@@ -366,6 +375,21 @@ class FlagEditor(FieldEditor):
         if chosen is None:
             return  # the item naming an invalid value: nothing to write
         self.edited.emit(self.key, chosen)
+
+
+class WheelSafeCombo(QComboBox):
+    """A combo box the mouse wheel changes only once it has the focus: scrolling the form past it with the
+    wheel must scroll the form, not switch a protection off on the way."""
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)  # not WheelFocus: the wheel gives it no focus
+
+    def wheelEvent(self, event: QWheelEvent) -> None:
+        if self.hasFocus():
+            super().wheelEvent(event)
+        else:
+            event.ignore()  # on to the scroll area
 
 
 def _choice_index(info: FieldInfo, value: str | None) -> int | None:

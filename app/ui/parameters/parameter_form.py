@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections import defaultdict
 
 from PySide6.QtCore import QSize, Qt, Signal, Slot
-from PySide6.QtGui import QPalette, QResizeEvent
+from PySide6.QtGui import QFont, QFontMetrics, QPalette, QResizeEvent, QTextLayout
 from PySide6.QtWidgets import (
     QFrame,
     QGridLayout,
@@ -33,8 +33,14 @@ from app.widgets.limit_bar import LimitBar
 
 _ERROR_STYLE = "color: #c62828;"
 _AMBER_STYLE = "color: #b26a00;"
-_HELP_LINES = 3
+_HELP_LINES = 2  # at most; a longer meaning is elided, whole in the tooltip
+_HELP_MARGIN = 2
 _NO_VALUE = "—"
+_FOCUS_IN_PLACE = (
+    Qt.FocusReason.MouseFocusReason,
+    Qt.FocusReason.ActiveWindowFocusReason,
+    Qt.FocusReason.PopupFocusReason,
+)
 
 
 class ParameterForm(QScrollArea):
@@ -56,18 +62,20 @@ class ParameterForm(QScrollArea):
         self.setWidgetResizable(True)
         self.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAsNeeded)
 
-        self.help_line = QLabel(self.tr("Click a field to read what it means."), self)
+        self.help_line = QLabel(self)
         self.help_line.setObjectName("parameter_help")
-        self.help_line.setWordWrap(True)
         self.help_line.setTextFormat(Qt.TextFormat.PlainText)
         self.help_line.setAlignment(Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignTop)
-        self.help_line.setMargin(3)
+        self.help_line.setMargin(_HELP_MARGIN)
         self.help_line.setAutoFillBackground(True)
         self.help_line.setBackgroundRole(QPalette.ColorRole.ToolTipBase)
         self.help_line.setForegroundRole(QPalette.ColorRole.ToolTipText)
-        self._help_height = self.help_line.fontMetrics().lineSpacing() * _HELP_LINES + 8
+        self._help_text = self.tr("Click a field to read what it means.")
+        self._help_lines = 1
+        self._help_height = self._help_height_for(1)
         # In the viewport's top margin, so it stays in view while the groups scroll under it.
         self.setViewportMargins(0, self._help_height, 0, 0)
+        self._show_help()
 
         content = QWidget(self)
         content.setObjectName("parameter_form_content")
@@ -101,6 +109,26 @@ class ParameterForm(QScrollArea):
 
     def field_keys(self) -> tuple[str, ...]:
         return tuple(self._editors)
+
+    def focus_key(self, key: str) -> None:
+        """The field of `key` takes the focus, scrolled into view (KeyError for a key without one)."""
+        editor = self._editors[key]
+        self.ensureWidgetVisible(editor)  # also where the window is not active and so no focus event comes
+        editor.input.setFocus(Qt.FocusReason.OtherFocusReason)
+
+    def flush(self) -> None:
+        """A value typed and waiting for its pause is handed on now."""
+        for editor in self._editors.values():
+            if isinstance(editor, NumberEditor):
+                editor.flush()
+
+    def show_key(self, key: str) -> None:
+        """Scroll to the field of `key` and explain it, the focus left where it is (the raw view's cursor on
+        its line); a key without a field is ignored."""
+        editor = self._editors.get(key)
+        if editor is not None:
+            self.ensureWidgetVisible(editor)
+            self._explain(key)
 
     def limit_bar(self, joint: int) -> LimitBar:
         """Joint 1…6."""
@@ -153,8 +181,38 @@ class ParameterForm(QScrollArea):
 
     def resizeEvent(self, event: QResizeEvent) -> None:
         super().resizeEvent(event)
+        self._place_help()
+        self._show_help()
+
+    # --- the help line -----------------------------------------------------------------------------
+    def help_text(self) -> str:
+        """The help line's whole text (it shows at most two lines of it; the tooltip has it all)."""
+        return self._help_text
+
+    def _help_height_for(self, lines: int) -> int:
+        return self.help_line.fontMetrics().lineSpacing() * lines + 2 * _HELP_MARGIN + 2
+
+    def _place_help(self) -> None:
         area = self.viewport().geometry()
         self.help_line.setGeometry(area.x(), area.y() - self._help_height, area.width(), self._help_height)
+
+    def _show_help(self) -> None:
+        """The text in as many lines as it needs up to two, the rest elided. The line grows and never
+        shrinks, and the groups are scrolled by as much, so that nothing moves under the pointer (a
+        button pressed would be released beside itself)."""
+        width = max(1, self.viewport().width() - 2 * _HELP_MARGIN)
+        # Not shown yet, the width is not the one it will have: no growing on it.
+        most = _HELP_LINES if self.isVisible() else self._help_lines
+        shown, lines = _elided_lines(self._help_text, self.help_line.font(), width, most)
+        self.help_line.setText(shown)
+        self.help_line.setToolTip(self._help_text if shown != self._help_text else "")
+        if lines > self._help_lines:
+            grown = self._help_height_for(lines) - self._help_height
+            self._help_lines, self._help_height = lines, self._help_height + grown
+            self.setViewportMargins(0, self._help_height, 0, 0)
+            bar = self.verticalScrollBar()
+            bar.setValue(bar.value() + grown)
+            self._place_help()
 
     # --- building ----------------------------------------------------------------------------------
     def _group_box(self, title: Text | str) -> tuple[QGroupBox, QVBoxLayout]:
@@ -305,15 +363,7 @@ class ParameterForm(QScrollArea):
         return on_field, in_file
 
     def _show_file_box(self, findings: list[Finding]) -> None:
-        texts = [
-            (
-                self.tr("line {line}: {code}: {message}").format(
-                    line=f.line, code=f.code, message=f.message.pick(self._lang)
-                ),
-                f.is_error,
-            )
-            for f in findings
-        ]
+        texts = [(self._file_text(f), f.is_error) for f in findings]
         if texts == self._file_texts:
             return
         self._file_texts = texts
@@ -328,6 +378,14 @@ class ParameterForm(QScrollArea):
             self._file_layout.addWidget(label)
             self._file_labels.append(label)
         self.file_box.setVisible(bool(texts))
+
+    def _file_text(self, finding: Finding) -> str:
+        message = finding.message.pick(self._lang)
+        if finding.code == "R002":  # a missing key has no line of its own: its number would mislead
+            return self.tr("{code}: {message}").format(code=finding.code, message=message)
+        return self.tr("line {line}: {code}: {message}").format(
+            line=finding.line, code=finding.code, message=message
+        )
 
     def _show_other_keys(self, values: dict[str, str]) -> None:
         others = [f"{key} = {value}" for key, value in values.items() if key not in SPEC_BY_KEY]
@@ -355,11 +413,19 @@ class ParameterForm(QScrollArea):
     # --- reacting ----------------------------------------------------------------------------------
     @Slot(str)
     def _on_focused(self, key: str) -> None:
-        info = field_info(key)
-        self.help_line.setText(f"{info.label.pick(self._lang)} ({key}): {info.meaning.pick(self._lang)}")
-        self.help_line.setToolTip(self.help_line.text())
-        self.arm_sketch.set_highlight(key if key in LENGTH_KEYS else None)
+        editor = self._editors[key]
+        # Taken by a click the field is in view, and scrolling now would move it from under the pointer
+        # before the button is released; back from another window or a popup, it stays where it was put.
+        if editor.focus_reason not in _FOCUS_IN_PLACE:
+            self.ensureWidgetVisible(editor)
+        self._explain(key)
         self.key_focused.emit(key)
+
+    def _explain(self, key: str) -> None:
+        info = field_info(key)
+        self._help_text = f"{info.label.pick(self._lang)} ({key}): {info.meaning.pick(self._lang)}"
+        self._show_help()
+        self.arm_sketch.set_highlight(key if key in LENGTH_KEYS else None)
 
     @Slot()
     def _on_pulses_button(self) -> None:
@@ -385,6 +451,29 @@ class ParameterForm(QScrollArea):
         editor = self._editors[self._pulses_key]
         if value is not None and isinstance(editor, NumberEditor):
             editor.enter(str(value))
+
+
+def _elided_lines(text: str, font: QFont, width: int, most: int) -> tuple[str, int]:
+    """`text` broken into lines of `width` pixels, at most `most` of them, the last elided where more
+    would be needed; and how many lines that is."""
+    layout = QTextLayout(text, font)
+    layout.beginLayout()
+    starts: list[int] = []
+    while True:
+        line = layout.createLine()
+        if not line.isValid():
+            break
+        line.setLineWidth(width)
+        starts.append(line.textStart())
+    layout.endLayout()
+    if len(starts) <= 1:
+        return text, 1
+    lines = [text[a:b].rstrip() for a, b in zip(starts, [*starts[1:], len(text)], strict=True)]
+    if len(lines) <= most:
+        return "\n".join(lines), len(lines)
+    rest = text[starts[most - 1] :]
+    last = QFontMetrics(font).elidedText(rest, Qt.TextElideMode.ElideRight, width)
+    return "\n".join([*lines[: most - 1], last]), most
 
 
 def _number(text: str | None) -> float | None:

@@ -74,6 +74,7 @@ class ParameterPage(QWidget):
         self.form.value_edited.connect(self._on_value_edited)
         self.form.key_focused.connect(self._on_key_focused)
         self.raw.text_edited.connect(self._on_raw_edited)
+        self.raw.key_chosen.connect(self.form.show_key)
         file.changed.connect(self._refresh)
         self._refresh()
 
@@ -93,6 +94,12 @@ class ParameterPage(QWidget):
         """Whether a controller is there to read from, compare with and upload to."""
         self._connected = connected
         self._show_actions()
+
+    def take_edits(self) -> None:
+        """What is typed and not yet taken (the raw view's and the form's pauses) into the document now:
+        before it is saved, compared or uploaded, the file is what the technician sees."""
+        self.raw.flush()
+        self.form.flush()
 
     # --- edits ---------------------------------------------------------------------------------------
     @Slot(str, str)

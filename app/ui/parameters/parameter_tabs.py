@@ -193,6 +193,7 @@ class ParameterTabs(QObject):
         page = page or self.current_page()
         if page is None:
             return False
+        page.take_edits()  # Ctrl+S straight after typing saves what was typed
         if page.file.path is None:
             return self.save_as(page)
         return self._save_to(page, page.file.path)
@@ -202,6 +203,7 @@ class ParameterTabs(QObject):
         page = page or self.current_page()
         if page is None:
             return False
+        page.take_edits()
         if path is None:
             suggested = str(page.file.path or Path(self._folder()) / "Parameter.ini")
             chosen, _ = QFileDialog.getSaveFileName(
@@ -228,6 +230,7 @@ class ParameterTabs(QObject):
         page = page or self.current_page()
         if page is None:
             return False
+        page.take_edits()
         if page.file.unsaved:
             choice = self.ask_unsaved([page])
             if choice is Choice.CANCEL or (choice is Choice.SAVE and not self.save(page)):
@@ -238,6 +241,8 @@ class ParameterTabs(QObject):
     def close_all(self) -> bool:
         """Before quitting: one question for all unsaved pages. False where the user cancelled (or a save
         failed): then nothing is closed."""
+        for page in self._pages:
+            page.take_edits()
         unsaved = [p for p in self.pages() if p.file.unsaved]
         if unsaved:
             choice = self.ask_unsaved(unsaved)
@@ -327,6 +332,7 @@ class ParameterTabs(QObject):
 
     def commission(self, page: ParameterPage) -> None:
         """The commissioning dialog for `page`'s document; refused while it has errors."""
+        page.take_edits()
         if page.file.has_errors:
             return  # its Upload entry says why it is off
         self._commissioning = page
@@ -406,6 +412,7 @@ def build_parameter_tabs(window: MainWindow) -> ParameterTabs:
 
 
 def _shown(page: ParameterPage) -> tuple[ParamDocument, str]:
+    page.take_edits()
     return page.file.document, page.file.title
 
 

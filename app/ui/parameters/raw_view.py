@@ -17,11 +17,15 @@ from PySide6.QtGui import (
 from PySide6.QtWidgets import QPlainTextEdit, QTextEdit, QToolTip, QWidget
 
 from app.findings import Finding, Severity
+from app.robot.params.syntax import LineKind, parse_line
 from app.ui.language import message_language
 
 PAUSE_MS = 300  # typing pauses this long before the text is taken, as the program editor's live check does
 _MARK = {Severity.ERROR: QColor("#d32f2f"), Severity.WARNING: QColor("#f9a825")}  # the program editor's
 _TINT = {Severity.ERROR: QColor("#fde7e7"), Severity.WARNING: QColor("#fff4d6")}
+# The cursor's line, visible while the form has the focus (the cursor itself is drawn only in a focused view);
+# blue, since the program editor's pale yellow would read as a warning's tint here.
+_CURSOR_LINE = QColor("#e6effc")
 
 
 def view_text(text: str) -> str:
@@ -31,9 +35,11 @@ def view_text(text: str) -> str:
 
 class RawView(QPlainTextEdit):
     """`text_edited(str)`: the technician's text, after a pause in typing or on leaving the view. Texts put
-    in by `show_text` are not reported back."""
+    in by `show_text` are not reported back. `key_chosen(str)`: the technician put the cursor on a line
+    defining that key (a click, the arrow keys)."""
 
     text_edited = Signal(str)
+    key_chosen = Signal(str)
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -47,7 +53,11 @@ class RawView(QPlainTextEdit):
         self._pause.setSingleShot(True)
         self._pause.setInterval(PAUSE_MS)
         self._pause.timeout.connect(self._report)
+        self._chosen_line = -1  # the block last reported by key_chosen
+        self._cursor_line = 0
+        self._selections: list[QTextEdit.ExtraSelection] = []  # the findings' marks
         self.textChanged.connect(self._on_text_changed)
+        self.cursorPositionChanged.connect(self._on_cursor_moved)
 
     # --- the document's text in ----------------------------------------------------------------------
     def show_text(self, text: str) -> None:
@@ -67,6 +77,9 @@ class RawView(QPlainTextEdit):
             cursor.beginEditBlock()
             cursor.insertText(new[start : len(new) - end])
             cursor.endEditBlock()
+            if not old:
+                # The file coming in is no edit: undoing every edit must stop at it, not empty the view.
+                self.document().clearUndoRedoStacks()
         finally:
             self._showing = False
 
@@ -105,6 +118,24 @@ class RawView(QPlainTextEdit):
         self.flush()  # the form the technician turns to shows what they typed here
         super().focusOutEvent(event)
 
+    def focusInEvent(self, event: QFocusEvent) -> None:
+        self._chosen_line = -1  # a click on the line already current shows its field again
+        super().focusInEvent(event)
+        self._on_cursor_moved()
+
+    @Slot()
+    def _on_cursor_moved(self) -> None:
+        self._show_selections()
+        if not self.hasFocus() or self._showing:
+            return  # moved by the form (go_to_line) or by a text put in: nothing the technician chose
+        block = self.textCursor().block()
+        if block.blockNumber() == self._chosen_line:
+            return
+        self._chosen_line = block.blockNumber()
+        syntax = parse_line(block.text())
+        if syntax.kind is LineKind.ENTRY:
+            self.key_chosen.emit(syntax.key)
+
     # --- findings ------------------------------------------------------------------------------------
     def show_findings(self, findings: Iterable[Finding]) -> None:
         """A wavy underline from each finding's column to its line's end, the line tinted; earlier ones go."""
@@ -136,7 +167,22 @@ class RawView(QPlainTextEdit):
             tint.cursor = QTextCursor(document.findBlockByNumber(line - 1))
             selections.insert(0, tint)  # under the underlines
         self._marks = marks
-        self.setExtraSelections(selections)
+        self._selections = selections
+        self._show_selections()
+
+    def _show_selections(self) -> None:
+        line = QTextEdit.ExtraSelection()
+        line.format = QTextCharFormat()
+        line.format.setBackground(_CURSOR_LINE)
+        line.format.setProperty(QTextFormat.Property.FullWidthSelection, True)
+        line.cursor = QTextCursor(self.textCursor().block())
+        self._cursor_line = self.textCursor().blockNumber() + 1
+        # Under a problem line's tint: the problem is what the line has to say first.
+        self.setExtraSelections([line, *self._selections])
+
+    def cursor_line_marked(self) -> int:
+        """The 1-based line drawn as the cursor's (for tests)."""
+        return self._cursor_line
 
     def marks(self) -> dict[int, Severity]:
         """1-based line -> the most severe finding marked on it."""
