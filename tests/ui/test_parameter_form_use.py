@@ -104,6 +104,13 @@ def test_a_field_focused_from_elsewhere_is_scrolled_into_view(qtbot, form) -> No
     assert form.editor("_h0").line_edit.hasFocus() and _in_view(form, form.editor("_h0"))
 
 
+def test_a_field_focused_while_its_window_is_not_active_is_still_explained(qtbot) -> None:
+    form = ParameterForm()  # not shown: no focus event comes
+    qtbot.addWidget(form)
+    form.focus_key("_vp")
+    assert form.help_text().startswith("Speed percentage (VP) (_vp): ")
+
+
 def test_a_field_clicked_is_not_scrolled_from_under_the_pointer(qtbot, form) -> None:
     editor = form.editor("_dir3")
     form.ensureWidgetVisible(editor, 0, 0)  # at the bottom edge, within the usual margin

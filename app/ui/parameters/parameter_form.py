@@ -113,7 +113,9 @@ class ParameterForm(QScrollArea):
     def focus_key(self, key: str) -> None:
         """The field of `key` takes the focus, scrolled into view (KeyError for a key without one)."""
         editor = self._editors[key]
-        self.ensureWidgetVisible(editor)  # also where the window is not active and so no focus event comes
+        # Also where the window is not active, and so no focus event comes to do it.
+        self.ensureWidgetVisible(editor)
+        self._explain(key)
         editor.input.setFocus(Qt.FocusReason.OtherFocusReason)
 
     def flush(self) -> None:
