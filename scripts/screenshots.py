@@ -6,6 +6,7 @@ font (Debian: fonts-wqy-microhei).
 
 from __future__ import annotations
 
+import os
 import sys
 import tempfile
 import time
@@ -152,9 +153,12 @@ def shoot_parameters(name: str, dialog_name: str) -> None:
     soft limit widened (risky, marked amber) and a full-width digit typed into _vp (R003 on its field); then
     the commissioning dialog's review of a widened limit and a flipped motor."""
     from app.ui.layouts import Layout
+    from app.ui.user_folders import DATA_FOLDER_VARIABLE
 
     app = create_application(sys.argv)
     with tempfile.TemporaryDirectory() as home:
+        # The commissioning's backup goes to a data folder of its own, not the user's (its path is shown).
+        os.environ[DATA_FOLDER_VARIABLE] = str(Path(home) / "data")
         settings = Settings(QSettings(str(Path(home) / "settings.ini"), QSettings.Format.IniFormat))
         context = build_context(settings)
         window = build_window(context, None, Path(home) / "autosave")
@@ -168,7 +172,10 @@ def shoot_parameters(name: str, dialog_name: str) -> None:
         assert page is not None
         page.file.set_value("_sLp1", "100")
         page.file.set_value("_vp", "１0")
-        page.form.editor("_sLp1").line_edit.setFocus()
+        page.form.focus_key("_sLp1")  # the soft-limit group in view, J2's widened limit amber
+        settle(app, 0.5)
+        # The raw view scrolled to _vp's line, its R003 marked there (the form cannot show both at once).
+        page.raw.verticalScrollBar().setValue(page.file.document.line_of("_vp") - 6)
         settle(app, 1.0)
         grab_window(app, window, name)
         page.file.set_value("_vp", "10")
@@ -187,7 +194,8 @@ def shoot_parameters(name: str, dialog_name: str) -> None:
 
 def grab_window(app: QApplication, window, name: str) -> None:
     frame = window.frameGeometry()
-    app.primaryScreen().grabWindow(0, frame.x(), frame.y(), frame.width(), frame.height()).save(str(OUT / name))
+    shot = app.primaryScreen().grabWindow(0, frame.x(), frame.y(), frame.width(), frame.height())
+    shot.save(str(OUT / name))
     print(OUT / name)
 
 
