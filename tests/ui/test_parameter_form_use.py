@@ -243,3 +243,35 @@ def test_a_risky_mark_on_a_limit_hugs_its_input_with_the_unit_beside_it(form) ->
     assert editor.marked_risky()
     assert editor.frame.width() <= editor.line_edit.width() + 8
     assert 0 <= editor.unit_label.x() - editor.frame.geometry().right() <= 10
+
+
+def test_next_problem_goes_to_each_field_with_a_finding_in_turn(qtbot) -> None:
+    doc = vendor_document()
+    doc.set("_vp", "１0")  # R003, an error
+    doc.set("_sLp5", "400")  # beyond ±360°: a warning
+    page = _page(qtbot, doc)
+    form, action = page.form, page.next_problem_action
+    assert action.isEnabled() and not _in_view(form, form.editor("_sLp5"))
+    _activate(qtbot, page)
+    gone_to = []
+    for _ in range(3):
+        action.trigger()
+        key = next(k for k in ("_vp", "_sLp5") if form.editor(k).input.hasFocus())
+        assert _in_view(form, form.editor(key))
+        gone_to.append(key)
+    assert gone_to == ["_vp", "_sLp5", "_vp"]
+    form.focus_key("_h0")
+    action.trigger()  # after the field the technician is in
+    assert form.editor("_vp").line_edit.hasFocus()
+    page.file.set_value("_vp", "10")
+    page.file.set_value("_sLp5", "359")
+    assert not action.isEnabled()
+
+
+def test_next_problem_shows_the_file_box_where_only_it_has_problems(qtbot) -> None:
+    page = _page(qtbot, ParamDocument.from_bytes(vendor_document().to_bytes() + b"_myOwnKey=1;\r\n"))
+    form = page.form
+    assert form.file_problems() and page.next_problem_action.isEnabled()
+    form.verticalScrollBar().setValue(form.verticalScrollBar().maximum())
+    page.next_problem_action.trigger()
+    assert _in_view(form, form.file_box)

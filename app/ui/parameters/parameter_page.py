@@ -51,6 +51,12 @@ class ParameterPage(QWidget):
         self.compare_button.setPopupMode(QToolButton.ToolButtonPopupMode.InstantPopup)
         self.toolbar.addWidget(self.compare_button)
         self.upload_action = self._signal_action(self.tr("Upload to controller…"), self.commission_requested)
+        self.toolbar.addSeparator()
+        # The form is taller than its room: the status line counts the problems, this goes to them.
+        self.next_problem_action = self.toolbar.addAction(self.tr("Next problem"))
+        self.next_problem_action.setToolTip(self.tr("Go to the next field with a problem"))
+        self.next_problem_action.triggered.connect(self.go_to_next_problem)
+        self._focused_key: str | None = None  # the field last focused: the next problem is after it
 
         self.form = ParameterForm(self)
         self.raw = RawView(self)
@@ -109,6 +115,7 @@ class ParameterPage(QWidget):
 
     @Slot(str)
     def _on_key_focused(self, key: str) -> None:
+        self._focused_key = key
         # A listed key the file lacks has no line: its place is the File box's R002.
         with suppress(KeyError):
             self.raw.go_to_line(self.file.document.line_of(key))
@@ -121,6 +128,21 @@ class ParameterPage(QWidget):
         finally:
             self._from_raw = False
         self._show_refusal(self.raw_message, refusal)
+
+    @Slot()
+    def go_to_next_problem(self) -> None:
+        """The next field with a finding after the one last focused (errors and warnings, in the form's
+        order, round again at the end); the File box where only it has some."""
+        form = self.form
+        order = form.field_keys()
+        keys = [key for key in order if form.editor(key).problem_text()]
+        if not keys:
+            if form.file_problems():
+                form.ensureWidgetVisible(form.file_box)
+            return
+        here = order.index(self._focused_key) if self._focused_key in order else -1
+        self._focused_key = next((key for key in keys if order.index(key) > here), keys[0])
+        form.focus_key(self._focused_key)
 
     def _show_refusal(self, label: ElidedLabel, refusal: Text | None) -> None:
         label.setText(refusal.pick(message_language()) if refusal is not None else "")
@@ -148,6 +170,7 @@ class ParameterPage(QWidget):
         else:
             text = self.tr("No problems found.")
         self.status.setText(text.format(errors=errors, warnings=warnings))
+        self.next_problem_action.setEnabled(bool(errors or warnings))
         self.status.setStyleSheet(_ERROR_STYLE if errors else _OK_STYLE if not warnings else "")
 
     def _show_actions(self) -> None:
