@@ -139,7 +139,9 @@ def _send(
         )
     verified = False
     if verify:
-        back = _read(session, job, slot, len(body_bytes), SINGLE_READ, _no_progress)
+        # One byte more than sent: a slot that kept a longer file (an OK for a write that did not happen)
+        # whose start is the new body, the old file less its last lines, must not pass.
+        back = _read(session, job, slot, len(body_bytes) + 1, SINGLE_READ, _no_progress)
         if back != body_bytes:
             raise VerifyFailed(slot, body_bytes, back)
         verified = True
@@ -150,12 +152,17 @@ class VerifyFailed(JobFailed):
     """The read-back differs from what was sent: both are kept, for a diff."""
 
     def __init__(self, slot: Slot, sent: bytes, back: bytes) -> None:
-        super().__init__(
-            Text(
+        if len(back) > len(sent):  # read one byte beyond what was sent: it holds more, how much is not known
+            text = Text(
+                f"verification failed: {slot} holds more than the {len(sent)} bytes sent",
+                f"校验失败：{slot} 中的内容多于发送的 {len(sent)} 字节",
+            )
+        else:
+            text = Text(
                 f"verification failed: {slot} holds {len(back)} bytes that differ from the {len(sent)} sent",
                 f"校验失败：{slot} 中的 {len(back)} 字节与发送的 {len(sent)} 字节不一致",
             )
-        )
+        super().__init__(text)
         self.slot = slot
         self.sent = sent
         self.back = back

@@ -232,3 +232,24 @@ def test_prepare_in_debug_mode_reads_the_file_and_returns_to_debug(sim, tmp_path
     prepared = _prepare(sim, tmp_path, parameter_file(NEW))
     assert prepared.backup.bodies[Slot.parameters()] == _ini(sim) and prepared.changes
     assert wait_until(lambda: session.mode is Mode.DEBUG and sim.controller.mode is Mode.DEBUG)
+
+
+def test_an_ok_for_a_file_not_stored_is_found_where_the_old_file_begins_with_the_new(
+    tmp_path, monkeypatch
+) -> None:
+    # The new file is the old one without its last line (a comment or an unknown key dropped): a read-back
+    # of only the new file's length would find the old file's first bytes, the same.
+    new = parameter_file(NEW)
+    previous = new.body_bytes() + b"_spare=1; //not listed\r\n"
+    bench = connected_session(sim_url(sim_state(tmp_path / "sim", previous), "clock=manual"))
+    try:
+        flash = bench.controller._files._flash
+        monkeypatch.setattr(flash, "write_file", lambda slot, name, body: None)  # OK, but flash kept
+        with pytest.raises(CommissionFailed) as failure:
+            commission(bench.session, new, previous).result(10)
+        error = failure.value
+        assert "verification failed: INI holds more than the" in str(error)
+        assert error.state is ControllerFileState.PREVIOUS
+        assert error.held == previous == _ini(bench)
+    finally:
+        bench.session.close()
