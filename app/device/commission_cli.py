@@ -7,6 +7,9 @@ the transfer commands (transfer_cli); registered under `params` by `app/__main__
 from __future__ import annotations
 
 import argparse
+import os
+import shlex
+import subprocess
 import sys
 import time
 from collections.abc import Callable
@@ -17,6 +20,7 @@ from app.device import transfer_cli as transfer
 from app.device.commissioning import (
     CommissionFailed,
     CommissionRefused,
+    ControllerFileState,
     Prepared,
     commission,
     parameter_backup_folder,
@@ -87,6 +91,7 @@ def run_commission(args: argparse.Namespace, data_folder: Callable[[], Path]) ->
 
         firmware = transfer._firmware(session, read_firmware)
         prepared: Prepared = transfer._outcome(prepare_commissioning(session, new, backups, firmware))
+        run.progress.end()  # the changes and the question start on lines of their own, not after the bar
         previous = prepared.backup.bodies.get(Slot.parameters())
         data = wire_body(new, session.encoding)
         report: dict[str, Any] = {
@@ -110,13 +115,16 @@ def run_commission(args: argparse.Namespace, data_folder: Callable[[], Path]) ->
         try:
             transfer._outcome(commission(session, new, previous))
         except transfer._Failure as failure:
+            run.progress.end()
             cause = failure.__cause__
-            state = cause.state.value if isinstance(cause, CommissionFailed) else "unknown"
-            extra = {**report, "uploaded": False, "verified": False, "state": state}
+            state = cause.state if isinstance(cause, CommissionFailed) else ControllerFileState.UNKNOWN
+            extra = {**report, "uploaded": False, "verified": False, "state": state.value}
             failure.extra = {**getattr(failure, "extra", {}), **extra}  # type: ignore[attr-defined]
-            if not run.json:
+            # Where it still holds its previous file there is nothing to put back.
+            if not run.json and state is not ControllerFileState.PREVIOUS:
                 print(_restore_hint(prepared.backup.folder, args.port).pick(run.lang), file=sys.stderr)
             raise
+        run.progress.end()
         if not run.json:
             print(_DONE.pick(run.lang).format(file=args.file, bytes=len(data)))
         return {**report, "uploaded": True, "verified": True}
@@ -217,8 +225,15 @@ def _ask(question: Text, lang: str) -> str:
 
 
 def _restore_hint(folder: Path, port: str) -> Text:
+    # Quoted for the shell it is pasted into: a data folder under "C:\Users\Li Wei", a URL with `&`.
+    command = _command_line(["python", "-m", "app", "restore", str(folder), "--only", "INI", "--port", port])
     return Text(
-        f"the previous parameter file is kept in {folder}; to put it back: "
-        f"python -m app restore {folder} --only INI --port {port}",
-        f"原来的参数文件保存在 {folder}；恢复方法：python -m app restore {folder} --only INI --port {port}",
+        f"the previous parameter file is kept in {folder}; to put it back: {command}",
+        f"原来的参数文件保存在 {folder}；恢复方法：{command}",
     )
+
+
+def _command_line(words: list[str]) -> str:
+    if os.name == "nt":
+        return subprocess.list2cmdline(words)
+    return shlex.join(words)

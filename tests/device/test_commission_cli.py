@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import json
+import shlex
 from pathlib import Path
 
 import pytest
@@ -12,6 +13,7 @@ from sim_state import parameter_file, sim_state, sim_url
 from app.__main__ import main
 from app.device import commission_cli
 from app.device.backup import load_backup
+from app.device.messages import Mode
 from app.device.protocol import Slot
 from app.device.slot_records import content_hash
 from app.device.transfer_cli import EXIT_FAILED, EXIT_NO_CONTROLLER, EXIT_NOT_CONFIRMED, EXIT_OK
@@ -145,10 +147,12 @@ def test_a_failed_upload_reports_the_controller_s_state_and_the_way_back(
 ) -> None:
     url, source = _setup(tmp_path)
     real = commission_cli.commission
+    # Another body byte each run: a file neither the previous nor the new one each time.
+    flipped = iter((ord("_"), ord(";")))
 
     def on_a_disturbed_line(session, new, previous):
         # One bit of the body flipped on its way to the controller (the cable's own fault hook).
-        session.link.port.cable._dice_out = _FlipFirst(ord("_"))
+        session.link.port.cable._dice_out = _FlipFirst(next(flipped))
         return real(session, new, previous)
 
     monkeypatch.setattr(commission_cli, "commission", on_a_disturbed_line)
@@ -198,3 +202,51 @@ class _FlipFirst:
             self._done = True
             return byte ^ 0x01
         return byte
+
+
+def test_the_progress_bar_s_line_is_ended_before_the_changes_and_the_question(
+    tmp_path, capsys, monkeypatch
+) -> None:
+    url, source = _setup(tmp_path)
+    err = _Terminal()  # a terminal: the progress bar is drawn on it
+    monkeypatch.setattr("sys.stdin", _Terminal("y\nYES\n"))
+    monkeypatch.setattr("sys.stderr", err)
+    code = main(["params", "commission", str(source), "--port", url, "--backup-dir", str(tmp_path / "b")])
+    assert code == EXIT_OK
+    drawn = err.getvalue()
+    assert "\r[" in drawn  # the bar of the reads and of the upload
+    before = drawn[: drawn.index("Upload? [y/N]")]  # (the answer's Enter ends the question's line)
+    assert before.endswith("\n"), repr(before[-60:])
+    assert drawn.endswith("\n")  # the upload's bar ended before the last line on standard output
+
+
+def test_the_way_back_is_a_command_that_can_be_pasted_and_is_not_offered_where_nothing_changed(
+    tmp_path, capsys, monkeypatch
+) -> None:
+    folder = tmp_path / "my backups" / "backup-20261218-101010"
+    url = "sim://?state=/tmp/x&clock=manual"
+    hint = commission_cli._restore_hint(folder, url).en
+    command = hint.split("to put it back: ", 1)[1]
+    assert shlex.split(command) == [
+        "python",
+        "-m",
+        "app",
+        "restore",
+        str(folder),
+        "--only",
+        "INI",
+        "--port",
+        url,
+    ]
+    # A program running: refused before file mode, the controller still holds its file: no way back offered.
+    url, source = _setup(tmp_path)
+    real = commission_cli.commission
+
+    def while_a_program_runs(session, new, previous):
+        session.set_mode(Mode.RUN).result(5)
+        return real(session, new, previous)
+
+    monkeypatch.setattr(commission_cli, "commission", while_a_program_runs)
+    code, _, err = _run(capsys, str(source), "--port", url, "--yes", "--backup-dir", str(tmp_path / "b"))
+    assert code == EXIT_FAILED and "still holds its previous parameter file" in err
+    assert "restore" not in err
