@@ -3,16 +3,41 @@
 from __future__ import annotations
 
 from collections.abc import Iterable
+from typing import Protocol
 
-from PySide6.QtCore import QAbstractTableModel, QLocale, QModelIndex, QPersistentModelIndex, Qt, Signal, Slot
+from PySide6.QtCore import (
+    QAbstractTableModel,
+    QLocale,
+    QModelIndex,
+    QPersistentModelIndex,
+    Qt,
+    Signal,
+    SignalInstance,
+    Slot,
+)
 from PySide6.QtGui import QColor
 from PySide6.QtWidgets import QAbstractItemView, QHBoxLayout, QPushButton, QTableView, QVBoxLayout, QWidget
 
-from app.editor.program_editor import ProgramEditor
-from app.findings import Finding, Severity
+from app.findings import Finding, Fix, Severity
 
 _Index = QModelIndex | QPersistentModelIndex
 _SEVERITY_COLOUR = {Severity.ERROR: QColor("#d32f2f"), Severity.WARNING: QColor("#b26a00")}
+
+
+class ProblemSource(Protocol):
+    """What the panel follows: a program editor, or a parameter page (duck-typed)."""
+
+    @property
+    def findings_changed(self) -> SignalInstance: ...
+
+    @property
+    def findings(self) -> tuple[Finding, ...]: ...
+
+    def apply_fixes(self, fixes: Iterable[Fix]) -> bool: ...
+
+    def fixes_like(self, finding: Finding) -> list[Fix]: ...
+
+    def go_to(self, line: int, col: int) -> None: ...
 
 
 def problem_order(findings: Iterable[Finding]) -> list[Finding]:
@@ -81,7 +106,7 @@ class ProblemsPanel(QWidget):
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        self._editor: ProgramEditor | None = None
+        self._editor: ProblemSource | None = None
         self.model = ProblemsModel(self)
         self.table = QTableView(self)
         self.table.setModel(self.model)
@@ -110,8 +135,8 @@ class ProblemsPanel(QWidget):
         layout.addLayout(buttons)
         self._enable_fixes()
 
-    def set_editor(self, editor: ProgramEditor | None) -> None:
-        """Follow this editor's findings (None: show none)."""
+    def set_editor(self, editor: ProblemSource | None) -> None:
+        """Follow the findings of this editor or parameter page (None: show none)."""
         if self._editor is not None:
             self._editor.findings_changed.disconnect(self.show_findings)
         self._editor = editor
@@ -144,7 +169,7 @@ class ProblemsPanel(QWidget):
     def _on_clicked(self, index: QModelIndex) -> None:
         finding = self.model.finding(index.row())
         if self._editor is not None:
-            self._editor.view.go_to(finding.line, finding.col)
+            self._editor.go_to(finding.line, finding.col)
         self.line_chosen.emit(finding.line, finding.col)
 
     @Slot()

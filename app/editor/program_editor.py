@@ -99,6 +99,10 @@ class ProgramEditor(QWidget):
         self.live_check.check_now()
         return True
 
+    def go_to(self, line: int, col: int) -> None:
+        """Put the cursor at a finding's place (the Problems panel's click)."""
+        self.view.go_to(line, col)
+
     def fixes_like(self, finding: Finding) -> list[Fix]:
         """The fixes of every finding of the same code in the file (all full-width slips, say)."""
         return [f.fix for f in self.findings if f.code == finding.code and f.fix is not None]

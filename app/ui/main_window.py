@@ -216,7 +216,7 @@ class MainWindow(QMainWindow):
 
     @Slot(object)
     def _follow_document(self, _document: object) -> None:
-        self.problems.set_editor(self.documents.current_editor())
+        self.problems.set_editor(self.documents.current_editor() or self.parameter_tabs.current_page())
 
     @property
     def trial(self) -> TryOnSimulator | None:

@@ -310,3 +310,32 @@ def test_compare_with_the_controller_and_a_file_from_the_pages_toolbar(qtbot, co
                     timeout=5000)  # fmt: skip
     rows = {row[0]: row[1:3] for row in io.compare_dialog.table.row_texts()}
     assert rows == {"_sLp1": ("90", "75"), "_j2pul": ("326400", "288000")}
+
+
+def test_the_problems_panel_lists_a_parameter_tabs_findings_and_applies_their_fixes(
+    window: MainWindow, tmp_path, qtbot
+) -> None:
+    doc = vendor_document()
+    doc.set("_vp", "１0")  # R003 on _vp's field
+    text = doc.to_bytes().replace(b"_sIRQ=1", b"_sirq=1", 1)  # R001 (a key misspelt) with its fix, R002
+    path = tmp_path / "Parameter.ini"
+    path.write_bytes(text)
+    window.documents.open_file(path)
+    page = _current_page(window)
+    problems = window.problems
+    codes = [problems.model.finding(row).code for row in range(problems.model.rowCount())]
+    assert sorted(codes) == ["R001", "R002", "R003"]
+    # a click on R003 goes to the field of the key on its line
+    row = codes.index("R003")
+    problems.table.clicked.emit(problems.model.index(row, 0))
+    assert page.form.help_line.text().startswith("Speed percentage (VP) (_vp)")  # the help names the field
+    # R001's fix renames the key: R001 and R002 go, and every other byte of the file stays
+    problems.table.selectRow(codes.index("R001"))
+    assert problems.fix_button.isEnabled()
+    problems.fix_button.click()
+    codes = [problems.model.finding(row).code for row in range(problems.model.rowCount())]
+    assert codes == ["R003"]
+    assert page.file.document.to_bytes() == text.replace(b"_sirq=1", b"_sIRQ=1", 1)
+    # a program tab brings the program's findings back
+    window.documents.new_document("G00 J1=10：\n")
+    qtbot.waitUntil(lambda: problems.model.rowCount() > 0 and problems.model.finding(0).code.startswith("P"))

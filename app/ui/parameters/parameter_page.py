@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from contextlib import suppress
 
 from PySide6.QtCore import Qt, Signal, Slot
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import QMenu, QSplitter, QToolBar, QToolButton, QVBoxLayout, QWidget
 
-from app.findings import Text
+from app.findings import Finding, Fix, Text
+from app.program.fixes import apply_fixes
 from app.ui.language import message_language
 from app.ui.parameters.parameter_document import ParameterFileDocument
 from app.ui.parameters.parameter_form import ParameterForm
@@ -27,6 +29,7 @@ class ParameterPage(QWidget):
     compare_file_requested = Signal()
     compare_controller_requested = Signal()
     commission_requested = Signal()
+    findings_changed = Signal(object)  # tuple[Finding, ...]: the Problems panel follows them
 
     def __init__(self, file: ParameterFileDocument, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -144,6 +147,32 @@ class ParameterPage(QWidget):
         self._focused_key = next((key for key in keys if order.index(key) > here), keys[0])
         form.focus_key(self._focused_key)
 
+    # --- the Problems panel's source -----------------------------------------------------------------
+    @property
+    def findings(self) -> tuple[Finding, ...]:
+        return tuple(self.file.findings)
+
+    def go_to(self, line: int, _col: int) -> None:
+        """A finding chosen in the Problems panel: the field of the key on that line, else the raw line."""
+        key = next((e.key for e in self.file.document.entries() if e.line == line), None)
+        if key is not None and key in self.form.field_keys():
+            self._focused_key = key
+            self.form.focus_key(key)
+        else:
+            self.raw.go_to_line(line)
+            self.raw.setFocus()
+
+    def apply_fixes(self, fixes: Iterable[Fix]) -> bool:
+        """Fixes of findings (R001's key spelling, R013's length) applied through the raw text, so that
+        every other line keeps its bytes."""
+        self.take_edits()
+        text = self.file.document.text()  # its own line ends, the last line's too
+        self._show_refusal(self.raw_message, self.file.set_raw_text(apply_fixes(text, fixes)))
+        return True
+
+    def fixes_like(self, finding: Finding) -> list[Fix]:
+        return [f.fix for f in self.file.findings if f.code == finding.code and f.fix is not None]
+
     def _show_refusal(self, label: ElidedLabel, refusal: Text | None) -> None:
         label.setText(refusal.pick(message_language()) if refusal is not None else "")
         label.setVisible(refusal is not None)
@@ -158,6 +187,7 @@ class ParameterPage(QWidget):
         self.raw.show_findings(file.findings)
         self._show_status()
         self._show_actions()
+        self.findings_changed.emit(self.findings)
 
     def _show_status(self) -> None:
         errors, warnings = self.file.counts()
