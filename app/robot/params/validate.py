@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from app.findings import Finding, Fix, Severity, Text, sort_findings
 from app.robot.params.charset import shown
 from app.robot.params.document import Entry, ParamDocument
@@ -24,7 +26,8 @@ def validate(doc: ParamDocument) -> list[Finding]:
             continue
         number = parse_number(entry.value)
         if number is None:
-            findings.append(_at_value(entry, "R003", ERROR, _not_a_number(entry)))
+            finding = _at_value(entry, "R003", ERROR, _not_a_number(entry))
+            findings.append(replace(finding, fix=_narrowed(entry)))
             numbers.pop(entry.key, None)
             continue
         numbers[entry.key] = (number, entry)
@@ -205,10 +208,26 @@ def _not_a_number(entry: Entry) -> Text:
     return Text(en=f"{kv}: the value is not a number{en}", zh=f"{kv}：值不是数字{zh}")
 
 
+def _narrowed(entry: Entry) -> Fix | None:
+    """Where the value is a number once its full-width characters are ASCII (`１0`), that number."""
+    narrow = "".join(_ascii_of(c) for c in entry.value)
+    if narrow == entry.value or parse_number(narrow) is None:
+        return None
+    text = narrow.strip()
+    return Fix(entry.line, entry.col, entry.end_col, narrow, Text(en=f"write {text}", zh=f"改为 {text}"))
+
+
+def _ascii_of(ch: str) -> str:
+    if "\uff01" <= ch <= "\uff5e":
+        return chr(ord(ch) - 0xFEE0)
+    return " " if ch == "\u3000" else ch
+
+
 def _fullwidth_hint(text: str) -> tuple[str, str]:
     """Technicians type on Chinese input methods: name the first full-width character, if any."""
     ch = next((c for c in text if "\uff01" <= c <= "\uff5e" or c == "\u3000"), None)
     if ch is None:
         return "", ""
-    return f" (full-width character '{ch}')", f"（含全角字符“{ch}”）"
+    narrow = _ascii_of(ch)
+    return f" (full-width character '{ch}': type '{narrow}')", f"（含全角字符“{ch}”：应输入“{narrow}”）"
 

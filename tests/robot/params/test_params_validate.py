@@ -74,7 +74,19 @@ def test_r003_value_not_a_number(vendor_bytes: bytes, line_at, value: str) -> No
     assert "_h5" in message.en and "_h5" in message.zh
     assert value in message.en and value in message.zh
     if value == "６４.5":
-        assert "full-width" in message.en and "全角" in message.zh
+        assert "full-width character '６': type '6'" in message.en and "全角" in message.zh
+
+
+def test_r003_of_full_width_digits_has_the_fix_that_writes_them_in_ascii(vendor_bytes: bytes) -> None:
+    data = edited(vendor_bytes, "_h5=64.5;", "_h5=６４.5;")
+    doc = ParamDocument.from_bytes(data)
+    (finding,) = validate(doc)
+    assert finding.fix is not None and finding.fix.replacement == "64.5"
+    assert finding.fix.description.en == "write 64.5"
+    doc.set("_h5", finding.fix.replacement)
+    assert doc.to_bytes() == vendor_bytes and validate(doc) == []
+    # a value that is no number in ASCII either offers nothing
+    assert validate(ParamDocument.from_bytes(edited(vendor_bytes, "_h5=64.5;", "_h5=6４,5;")))[0].fix is None
 
 
 @pytest.mark.parametrize("value", ["0", "2", "-2", "0.5"])
