@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+from cable_faults import FlipFirst
 from session_harness import connected_session, wait_until
 
 from app.device import conventions, protocol
@@ -143,7 +144,7 @@ def test_a_byte_changed_on_read_back_stops_the_restore_naming_the_slot(made, tmp
         upload(session, Slot.run(5), "changed", "G06 T=500\n").result(10)
         # The controller-to-PC direction only (FaultPlan's corrupt= strikes both ways, and an upload changed
         # on its way would be a different test): one `z`, which only T_5's backup body holds, arrives changed.
-        session.link.port.cable._dice_in = _FlipFirst(ord("z"))
+        session.link.port.cable._dice_in = FlipFirst(ord("z"))
         loaded = load_backup(made.backup.folder)
         job = restore(session, loaded, [Slot.run(1), Slot.run(5), Slot.homing()])
         with pytest.raises(RestoreFailed) as failure:
@@ -156,20 +157,6 @@ def test_a_byte_changed_on_read_back_stops_the_restore_naming_the_slot(made, tmp
         assert controller.slot(Slot.run(1)).body == protocol.upload_body(PROGRAMS[Slot.run(1)][1])
     finally:
         session.close()
-
-
-class _FlipFirst:
-    """Stands in for the cable's controller-to-PC faults: the first `byte` from the controller changed."""
-
-    def __init__(self, byte: int) -> None:
-        self._byte = byte
-        self._done = False
-
-    def apply(self, byte: int) -> int:
-        if byte == self._byte and not self._done:
-            self._done = True
-            return byte ^ 0x01
-        return byte
 
 
 def test_a_changed_or_missing_file_is_named(made, tmp_path) -> None:

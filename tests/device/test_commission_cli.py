@@ -8,6 +8,7 @@ import shlex
 from pathlib import Path
 
 import pytest
+from cable_faults import FlipFirst
 from sim_state import parameter_file, sim_state, sim_url
 
 from app.__main__ import main
@@ -152,7 +153,7 @@ def test_a_failed_upload_reports_the_controller_s_state_and_the_way_back(
 
     def on_a_disturbed_line(session, new, previous):
         # One bit of the body flipped on its way to the controller (the cable's own fault hook).
-        session.link.port.cable._dice_out = _FlipFirst(next(flipped))
+        session.link.port.cable._dice_out = FlipFirst(next(flipped))
         return real(session, new, previous)
 
     monkeypatch.setattr(commission_cli, "commission", on_a_disturbed_line)
@@ -188,20 +189,6 @@ def test_help_documents_the_exit_codes_and_the_confirmation(capsys) -> None:
     out = capsys.readouterr().out
     assert done.value.code == 0
     assert "exit codes:" in out and "5  not confirmed" in out and "takes only YES" in out
-
-
-class _FlipFirst:
-    """Stands in for one direction of the cable's faults: the first `byte` that passes has a bit flipped."""
-
-    def __init__(self, byte: int) -> None:
-        self._byte = byte
-        self._done = False
-
-    def apply(self, byte: int) -> int:
-        if byte == self._byte and not self._done:
-            self._done = True
-            return byte ^ 0x01
-        return byte
 
 
 def test_the_progress_bar_s_line_is_ended_before_the_changes_and_the_question(

@@ -8,6 +8,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from cable_faults import FlipFirst
 from session_harness import SimSession, connected_session, wait_until
 from sim_state import parameter_file, sim_state, sim_url
 
@@ -50,20 +51,6 @@ def _ini(sim: SimSession) -> bytes:
 
 def _prepare(sim: SimSession, tmp_path: Path, new: ParamDocument) -> Prepared:
     return prepare_commissioning(sim.session, new, parameter_backup_folder(tmp_path), FIRMWARE).result(10)
-
-
-class _FlipFirst:
-    """Stands in for one direction of the cable's faults: the first `byte` that passes has a bit flipped."""
-
-    def __init__(self, byte: int) -> None:
-        self._byte = byte
-        self.done = False
-
-    def apply(self, byte: int) -> int:
-        if byte == self._byte and not self.done:
-            self.done = True
-            return byte ^ 0x01
-        return byte
 
 
 def test_prepare_backs_up_the_controller_s_file_and_lists_the_risky_change_first(sim, tmp_path) -> None:
@@ -131,7 +118,7 @@ def test_commission_returns_to_debug_mode_where_it_found_it(sim) -> None:
 def test_a_byte_changed_on_read_back_fails_and_says_the_controller_holds_the_new_file(sim, tmp_path) -> None:
     new = parameter_file(NEW)
     prepared = _prepare(sim, tmp_path, new)
-    flip = _FlipFirst(ord("_"))  # the first `_` the controller sends: in the read-back of the body
+    flip = FlipFirst(ord("_"))  # the first `_` the controller sends: in the read-back of the body
     sim.session.link.port.cable._dice_in = flip
     with pytest.raises(CommissionFailed) as failure:
         commission(sim.session, new, prepared.backup.bodies[Slot.parameters()]).result(10)
@@ -150,7 +137,7 @@ def test_a_byte_changed_on_the_way_there_fails_and_says_the_controller_holds_ano
 ) -> None:
     new = parameter_file(NEW)
     previous = _prepare(sim, tmp_path, new).backup.bodies[Slot.parameters()]
-    sim.session.link.port.cable._dice_out = _FlipFirst(ord("_"))  # only the body holds a `_`
+    sim.session.link.port.cable._dice_out = FlipFirst(ord("_"))  # only the body holds a `_`
     with pytest.raises(CommissionFailed) as failure:
         commission(sim.session, new, previous).result(10)
     error = failure.value
