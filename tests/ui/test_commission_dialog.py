@@ -385,3 +385,13 @@ def test_compare_with_a_file_and_with_the_controller(qtbot, bench, tmp_path) -> 
     qtbot.waitUntil(lambda: io.compare_dialog is not previous, timeout=10_000)
     assert io.compare_dialog.summary.text().startswith("No difference: ")
     assert not io.compare_dialog.table.isVisible()
+
+
+def test_a_backups_time_reads_as_this_pcs_local_time() -> None:
+    from datetime import datetime
+
+    from app.ui.parameters.commission_dialog import backup_time
+
+    when = datetime(2026, 12, 18, 7, 37, 3).astimezone()
+    assert backup_time(when.isoformat(timespec="seconds")) == "2026-12-18 07:37:03"
+    assert backup_time("written by hand") == "written by hand"

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from datetime import datetime
 from enum import Enum, auto
 from pathlib import Path
 
@@ -310,7 +311,7 @@ class CommissionDialog(QDialog):
             self.backup_label.clear()
         elif self.target.restoring:
             self.backup_label.setText(self.tr("Restoring the backup of {created}: {folder}").format(
-                created=backup.created, folder=backup.folder))  # fmt: skip
+                created=backup_time(backup.created), folder=backup.folder))  # fmt: skip
         else:
             self.backup_label.setText(self.tr("Backup kept: {folder}").format(folder=backup.folder))
 
@@ -492,7 +493,7 @@ class CommissionDialog(QDialog):
         confirmed, uploaded and verified."""
         if self.phase is not Phase.WRITE_FAILED or self.backup is None or self._blocker():
             return
-        title = self.tr("Backup of {created}").format(created=self.backup.created)
+        title = self.tr("Backup of {created}").format(created=backup_time(self.backup.created))
         target = backup_target(self.backup, title)
         if target is None:
             return
@@ -503,3 +504,11 @@ class CommissionDialog(QDialog):
         """Close, but not while a job runs (Esc is the emergency stop)."""
         if not self.follower.running:
             super().reject()
+
+
+def backup_time(created: str) -> str:
+    """A backup's ISO 8601 time as a technician reads it: `2026-12-18 07:37:03`, in this PC's time zone."""
+    try:
+        return datetime.fromisoformat(created).astimezone().strftime("%Y-%m-%d %H:%M:%S")
+    except ValueError:
+        return created  # a manifest written by hand: shown as it is

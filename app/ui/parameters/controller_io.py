@@ -27,7 +27,7 @@ from app.robot.params.document import ParamDocument
 from app.ui.context import StudioContext
 from app.ui.job_follower import JobFollower, TransferProgress
 from app.ui.language import message_language
-from app.ui.parameters.commission_dialog import CommissionDialog, CommissionTarget, backup_target
+from app.ui.parameters.commission_dialog import CommissionDialog, CommissionTarget, backup_target, backup_time
 from app.ui.parameters.compare_dialog import CompareDialog
 from app.widgets.background import BackgroundCall, Outcome
 
@@ -242,7 +242,8 @@ class ParameterControllerIO(QObject):
             text = self.tr("The newest backup cannot be used: {error}")
             self._show_message(text.format(error=exc.text.pick(message_language())))
             return
-        target = backup_target(backup, self.tr("Backup of {created}").format(created=backup.created))
+        title = self.tr("Backup of {created}").format(created=backup_time(backup.created))
+        target = backup_target(backup, title)
         if target is None:
             self._show_message(self.tr("The newest backup, {folder}, holds no parameter file.").format(
                 folder=folder))  # fmt: skip
