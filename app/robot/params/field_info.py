@@ -202,9 +202,9 @@ def _mode_fields() -> dict[str, tuple[Text, Text, tuple[tuple[str, Text], ...]]]
         "_prmVLIM": (
             Text("G41 smoothing value (V141)", "G41 平滑值（V141）"),
             Text(
-                "Smoothing of G41 and G06 DGREE moves: the stop speed they slow down to (register V141, "
+                "Smoothing of G41 and G06 DEGREE moves: the stop speed they slow down to (register V141, "
                 "set by hand).",
-                "G41 与 G06 DGREE 运动的平滑值，即减速到的停止速度（寄存器 V141，人为设定）。",
+                "G41 与 G06 DEGREE 运动的平滑值，即减速到的停止速度（寄存器 V141，人为设定）。",
             ),
             (),
         ),

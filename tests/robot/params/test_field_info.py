@@ -106,6 +106,11 @@ def test_meanings_say_what_the_value_does_to_the_arm() -> None:
     assert "J2" in field_info("_h2").meaning.en and "J3" in field_info("_h2").meaning.en
     assert "V142" in field_info("_prmTPUL").meaning.en
     assert "V141" in field_info("_prmVLIM").meaning.en and "G41" in field_info("_prmVLIM").meaning.en
+    # The instruction's own name (the vendor's register list misspells it DGREE).
+    assert (
+        "G06 DEGREE" in field_info("_prmVLIM").meaning.en
+        and "G06 DEGREE" in field_info("_prmVLIM").meaning.zh
+    )
     iirq = field_info("_iIRQ").meaning
     assert "limit-switch" in iirq.en and "1: off" in iirq.en and "V187" in iirq.zh
     soft_rst = field_info("_flagSoftRst").meaning.en
