@@ -79,9 +79,9 @@ def read_parameter_body(session: Session, job: Job, modes: tuple[Mode, ...] = (M
         # The loss cancelled the job: say what happened, not that someone cancelled it.
         raise JobFailed(
             Text(
-                "the connection was lost while reading the controller's parameter file (nothing was written "
-                "to it): read it again once the connection is back",
-                "读取控制器的参数文件时连接中断（未向其写入任何内容）：连接恢复后请重新读取",
+                "the connection was lost while reading the controller's parameter file: read it again once "
+                "the connection is back",
+                "读取控制器的参数文件时连接中断：连接恢复后请重新读取",
             )
         ) from None
 

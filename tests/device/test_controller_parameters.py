@@ -131,7 +131,7 @@ def test_a_connection_lost_during_the_read_is_named_not_taken_for_a_cancel(tmp_p
     try:
         with pytest.raises(JobFailed, match="connection was lost while reading") as failure:
             read_parameters(sim.session).result(10)
-        assert "nothing was written" in str(failure.value)
+        assert "read it again once the connection is back" in str(failure.value)
         assert "连接中断" in failure.value.text.zh and "取消" not in failure.value.text.zh
     finally:
         sim.session.close()
