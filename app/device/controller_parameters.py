@@ -27,6 +27,15 @@ if TYPE_CHECKING:
     from app.device.session import Session
 
 
+class UnusableControllerFile(JobFailed):
+    """The controller holds a parameter file that must not drive the arm (it has errors): `document` is that
+    file as read, for the technician to mend in the parameter form."""
+
+    def __init__(self, message: Text, document: ParamDocument) -> None:
+        super().__init__(message)
+        self.document = document
+
+
 @dataclass(frozen=True, slots=True)
 class ControllerParameters:
     """The parameter file as the controller holds it: the document, its typed values, when it was read
@@ -61,8 +70,9 @@ def _read_parameters(session: Session, job: Job) -> ControllerParameters:
     try:
         parameters = usable_parameters(document)
     except UnusableParameters as exc:
-        raise JobFailed(
-            Text(f"the controller's parameter file has {exc.text.en}", f"控制器的参数文件有 {exc.text.zh}")
+        raise UnusableControllerFile(
+            Text(f"the controller's parameter file has {exc.text.en}", f"控制器的参数文件有 {exc.text.zh}"),
+            document,
         ) from exc
     return ControllerParameters(document, parameters, time.time())
 

@@ -12,7 +12,12 @@ from typing import cast
 from PySide6.QtCore import QObject, Qt, Signal, Slot
 from PySide6.QtWidgets import QAbstractButton, QFileDialog, QMessageBox, QWidget
 
-from app.device.controller_parameters import ControllerParameters, read_firmware, read_parameters
+from app.device.controller_parameters import (
+    ControllerParameters,
+    UnusableControllerFile,
+    read_firmware,
+    read_parameters,
+)
 from app.device.events import JobFinished, JobKind, JobProgress, SessionState, StateChanged
 from app.device.jobs import Job
 from app.device.messages import Mode
@@ -26,6 +31,7 @@ from app.widgets.background import BackgroundCall, Outcome
 
 
 class ParameterChoice(Enum):
+    MEND = auto()  # open the controller's file, errors and all, in the parameter form
     RETRY = auto()
     OPEN_FILE = auto()
     USE_EXAMPLE = auto()
@@ -42,6 +48,7 @@ class ControllerParameterReader(QObject):
     `choice_dialog` is the open failure dialog (None when none is open): tests click its buttons."""
 
     status_changed = Signal()
+    mend_requested = Signal(object)  # ParamDocument: the controller's file with errors, to open in the form
 
     def __init__(self, context: StudioContext, dialog_parent: QWidget) -> None:
         super().__init__(dialog_parent)
@@ -56,6 +63,7 @@ class ControllerParameterReader(QObject):
         # chosen by the technician since it began): another controller's must not pass for this one's.
         self.confirmed = False
         self._reason = ""  # why the last read failed, to ask again
+        self._broken: ParamDocument | None = None  # the controller's file, where that read found errors in it
         self.received = 0  # bytes of the file received so far, while reading
         self.choice_dialog: QMessageBox | None = None
         self._buttons: dict[object, ParameterChoice] = {}
@@ -124,7 +132,7 @@ class ControllerParameterReader(QObject):
                 self.confirmed = True
                 self._context.robot.set_parameters(result.parameters, source, result.document)
             elif event.kind is JobKind.READ_PARAMETERS and self._context.session.state.is_open:
-                self.offer_choice(event.error.pick(message_language()))
+                self.offer_choice(event.error.pick(message_language()), _broken_file(job))
         elif self._firmware_job is not None and event.job_id == self._firmware_job.id:
             job, self._firmware_job = self._firmware_job, None
             self.firmware = job.result(0) if event.ok else None
@@ -132,11 +140,12 @@ class ControllerParameterReader(QObject):
             self.status_changed.emit()
 
     # --- the technician's choice -----------------------------------------------------------------
-    def offer_choice(self, reason: str) -> None:
+    def offer_choice(self, reason: str, broken: ParamDocument | None = None) -> None:
         """A question that leaves the window usable (bring the controller to idle, then Retry) and blocks
         nothing: the answer arrives in `apply_choice`. Esc does not answer it: Esc is the emergency stop."""
         self._close_choice()
         self._reason = reason
+        self._broken = broken
         box = QMessageBox(QMessageBox.Icon.Warning, self.tr("Parameters not read"), "", parent=self._parent)
         box.setObjectName("parameter_choice")
         box.setWindowModality(Qt.WindowModality.NonModal)
@@ -156,6 +165,9 @@ class ControllerParameterReader(QObject):
             box.addButton(self.tr("Open a file…"), role.ActionRole): ParameterChoice.OPEN_FILE,
             box.addButton(self.tr("Use the vendor's example"), role.ActionRole): ParameterChoice.USE_EXAMPLE,
         }
+        if broken is not None:  # the controller holds a file with errors: mending it is the way out
+            mend = box.addButton(self.tr("Mend it in the parameter form"), role.ActionRole)
+            self._buttons[mend] = ParameterChoice.MEND
         retry = self.choice_button(ParameterChoice.RETRY)
         retry.setEnabled(self._context.session.state.is_open)
         box.setDefaultButton(retry)  # type: ignore[arg-type]
@@ -186,6 +198,9 @@ class ControllerParameterReader(QObject):
 
     def apply_choice(self, choice: ParameterChoice) -> None:
         match choice:
+            case ParameterChoice.MEND:
+                if self._broken is not None:
+                    self.mend_requested.emit(self._broken)
             case ParameterChoice.RETRY:
                 self.read()
             case ParameterChoice.OPEN_FILE:
@@ -230,3 +245,14 @@ class ControllerParameterReader(QObject):
             return
         detail = error.text.pick(message_language()) if isinstance(error, UnusableParameters) else str(error)
         self.offer_choice(self.tr("{file}: {detail}").format(file=path.name, detail=detail))
+
+
+def _broken_file(job: Job) -> ParamDocument | None:
+    """The controller's file where the read failed on the file's own errors (not on the line or the mode)."""
+    try:
+        job.result(0)
+    except UnusableControllerFile as exc:
+        return exc.document
+    except Exception:  # the read failed otherwise: there is no file to mend
+        return None
+    return None

@@ -88,6 +88,26 @@ def test_a_file_with_an_error_ends_in_the_choice_and_the_example_is_named(qtbot,
     assert "not this controller" in window.parameter_source.text()
 
 
+def test_a_file_with_an_error_can_be_mended_in_the_parameter_form(qtbot, window, tmp_path) -> None:
+    body = parameter_file({"_sLp1": -200}).body_bytes()
+    _connect(qtbot, window, sim_url(sim_state(tmp_path / "sim", body)))
+    reader = window.parameter_reader
+    qtbot.waitUntil(lambda: reader.choice_dialog is not None, timeout=10_000)
+    reader.choice_button(ParameterChoice.MEND).click()
+    page = window.parameter_tabs.current_page()
+    assert page is not None and page.file.document.body_bytes() == body  # the controller's file as it is
+    assert page.form.editor("_sLn1").marked_error()  # R006: the negative limit is not below the positive one
+    assert window.context.robot.source.origin is ParameterOrigin.EXAMPLE  # nothing in use changed
+
+
+def test_a_read_that_fails_on_the_line_offers_no_file_to_mend(qtbot, window, tmp_path) -> None:
+    _connect(qtbot, window, sim_url(sim_state(tmp_path / "sim", b"")))
+    reader = window.parameter_reader
+    qtbot.waitUntil(lambda: reader.choice_dialog is not None, timeout=10_000)
+    with pytest.raises(StopIteration):
+        reader.choice_button(ParameterChoice.MEND)
+
+
 def test_open_a_file_from_disk_instead(qtbot, window, tmp_path) -> None:
     _connect(qtbot, window, sim_url(sim_state(tmp_path / "sim", b"")))
     reader = window.parameter_reader

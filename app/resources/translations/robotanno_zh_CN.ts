@@ -498,6 +498,10 @@
         <translation>使用厂家示例</translation>
     </message>
     <message>
+        <source>Mend it in the parameter form</source>
+        <translation>在参数表单中修改</translation>
+    </message>
+    <message>
         <source>Open a parameter file</source>
         <translation>打开参数文件</translation>
     </message>
@@ -1447,6 +1451,10 @@ Controller firmware: {firmware}</source>
         <translation>原样保留；可在原始文本视图中编辑。</translation>
     </message>
     <message>
+        <source>{code}: {message}</source>
+        <translation>{code}：{message}</translation>
+    </message>
+    <message>
         <source>line {line}: {code}: {message}</source>
         <translation>第 {line} 行：{code}：{message}</translation>
     </message>
@@ -1488,6 +1496,14 @@ Controller firmware: {firmware}</source>
     <message>
         <source>Upload to controller…</source>
         <translation>上传到控制器…</translation>
+    </message>
+    <message>
+        <source>Next problem</source>
+        <translation>下一个问题</translation>
+    </message>
+    <message>
+        <source>Go to the next field with a problem</source>
+        <translation>转到下一个有问题的字段</translation>
     </message>
     <message>
         <source>Errors: {errors}, warnings: {warnings}. Upload refused until the errors are mended.</source>

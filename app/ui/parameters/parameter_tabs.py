@@ -292,6 +292,11 @@ class ParameterTabs(QObject):
         """The controller's file in a tab of its own ("Controller parameters"), as read: its baseline."""
         self.controller_io.read(self._show_controller_file)
 
+    @Slot(object)
+    def show_controller_file(self, document: ParamDocument) -> None:
+        """A file read from the controller (by this tab's owner, or on connect where it had errors)."""
+        self._show_controller_file(document)
+
     def _show_controller_file(self, document: ParamDocument) -> None:
         title = self._source_title(ParameterOrigin.CONTROLLER)
         page = next((p for p in self._pages if p.file.path is None and p.file.title == title), None)
@@ -408,7 +413,9 @@ def build_parameter_tabs(window: MainWindow) -> ParameterTabs:
     io = ParameterControllerIO(
         context, window, lambda: reader.firmware, parameter_backup_folder(data_folder())
     )
-    return ParameterTabs(window.documents, context, io, window)
+    tabs = ParameterTabs(window.documents, context, io, window)
+    reader.mend_requested.connect(tabs.show_controller_file)
+    return tabs
 
 
 def _shown(page: ParameterPage) -> tuple[ParamDocument, str]:
