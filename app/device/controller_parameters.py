@@ -55,11 +55,13 @@ def read_parameters(session: Session) -> Job:
 
 def read_parameter_file(session: Session) -> Job:
     """Read the controller's parameter file for editing: the job's result is its ParamDocument whatever it
-    holds, errors too (a broken file is opened to be mended); nothing else takes it in use. Fails, saying
-    why, as the read on connect does for a controller that is not idle or sends nothing."""
+    holds, errors too (a broken file is opened to be mended); nothing else takes it in use. Read in idle or
+    debug mode (and back to it afterwards, as the technician is at work there); fails, saying why, while a
+    program runs or homes or where the controller sends nothing."""
 
     def work(job: Job) -> ParamDocument:
-        return ParamDocument.from_bytes(read_parameter_body(session, job), session.encoding)
+        body = read_parameter_body(session, job, (Mode.IDLE, Mode.DEBUG))
+        return ParamDocument.from_bytes(body, session.encoding)
 
     return session.submit(JobKind.READ_PARAMETERS, work)
 

@@ -41,3 +41,21 @@ def test_read_from_controller_opens_a_file_with_errors_to_be_mended(qtbot, tmp_p
         assert robot.source.origin is ParameterOrigin.EXAMPLE and robot.parameters == in_use
     finally:
         close_window(window)
+
+
+def test_read_from_controller_works_in_debug_mode_and_comes_back_to_it(qtbot, tmp_path, monkeypatch) -> None:
+    from app.device.messages import Mode
+
+    monkeypatch.setenv(DATA_FOLDER_VARIABLE, str(tmp_path / "data"))
+    window = open_window(qtbot, tmp_path)
+    try:
+        connect_sim(qtbot, window, tmp_path)
+        session = window.context.session
+        session.set_mode(Mode.DEBUG).result(10)
+        _menu_actions(window, "&Parameters")["&Read from controller"].trigger()
+        tabs = window.parameter_tabs
+        qtbot.waitUntil(lambda: tabs.current_page() is not None, timeout=15_000)
+        assert tabs.current_page().file.title == "Controller parameters"
+        qtbot.waitUntil(lambda: session.mode is Mode.DEBUG, timeout=10_000)  # where the technician was
+    finally:
+        close_window(window)

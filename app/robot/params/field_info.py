@@ -347,12 +347,16 @@ def _build() -> dict[str, FieldInfo]:
             meaning=texts[spec.key][1],
             unit=spec.unit,
             range=rule_in_words(spec.key),
-            default=vendor.get(spec.key),
+            default=_STATED_DEFAULTS.get(spec.key, vendor.get(spec.key)),
             choices=texts[spec.key][2],
         )
         for spec in LISTED_KEYS
     }
 
+
+# Where the vendor's comments state a default, it is that (its example file sets _flagSoftRst=1 and
+# _brkMotorEn=0 against its own "默认 0" / "默认 1"); elsewhere the example file's value.
+_STATED_DEFAULTS = {"_iIRQ": "1", "_sIRQ": "1", "_flagSoftRst": "0", "_brkMotorEn": "1"}
 
 _FIELDS = _build()
 

@@ -42,12 +42,15 @@ def test_unlisted_key_raises_key_error() -> None:
         field_info("_nosuch")
 
 
-def test_default_is_the_vendor_file_value_text() -> None:
+def test_default_is_the_vendor_file_value_text_unless_its_comments_state_another() -> None:
     vendor = vendor_document()
     for spec in LISTED_KEYS:
-        assert field_info(spec.key).default == vendor.get(spec.key)
+        if spec.key not in ("_flagSoftRst", "_brkMotorEn"):
+            assert field_info(spec.key).default == vendor.get(spec.key)
     assert field_info("_h5").default == "64.5"
-    assert field_info("_flagSoftRst").default == "1"  # the vendor's file, though its comment says 0
+    # the default the vendor's comments state, where they state one (its example file sets other values)
+    assert field_info("_flagSoftRst").default == "0" and vendor.get("_flagSoftRst") == "1"
+    assert field_info("_brkMotorEn").default == "1" and vendor.get("_brkMotorEn") == "0"
 
 
 def test_labels_name_their_joint_and_limits_count_joints_from_one() -> None:
