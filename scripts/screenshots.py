@@ -108,13 +108,9 @@ def shoot_laptop(name: str) -> None:
         settle(app, 6.0)
         window.position_panel.teach.action.trigger()
         settle(app, 1.5)
-        frame = window.frameGeometry()
-        app.primaryScreen().grabWindow(0, frame.x(), frame.y(), frame.width(), frame.height()).save(
-            str(OUT / name)
-        )
+        grab_window(app, window, name)
         close(window)
         context.session.close()
-    print(OUT / name)
 
 
 def shoot_editor(name: str) -> None:
@@ -139,13 +135,9 @@ def shoot_editor(name: str) -> None:
         editor = window.documents.current_editor()
         editor.view.go_to_line(4)
         settle(app, 1.0)
-        frame = window.frameGeometry()
-        app.primaryScreen().grabWindow(0, frame.x(), frame.y(), frame.width(), frame.height()).save(
-            str(OUT / name)
-        )
+        grab_window(app, window, name)
         close(window)
         context.session.close()
-    print(OUT / name)
 
 
 def shoot_parameters(name: str, dialog_name: str) -> None:

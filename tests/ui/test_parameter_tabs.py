@@ -12,6 +12,7 @@ from PySide6.QtGui import QDragEnterEvent, QDropEvent, QKeySequence
 from PySide6.QtWidgets import QApplication, QFileDialog, QMessageBox
 from sim_state import parameter_file, sim_state
 from studio_fixtures import close_window, connect_sim, open_window
+from test_documents_window import _answer
 from test_parameter_page import _type_in_field
 
 from app.robot.params.atomic_file import backup_path
@@ -20,14 +21,6 @@ from app.ui.main_window import MainWindow
 from app.ui.parameters.commission_dialog import Phase
 from app.ui.parameters.parameter_page import ParameterPage
 from app.ui.user_folders import DATA_FOLDER_VARIABLE
-
-
-def _answer(button: QMessageBox.StandardButton) -> None:
-    box = QApplication.activeModalWidget()
-    if not isinstance(box, QMessageBox):
-        QTimer.singleShot(10, lambda: _answer(button))
-        return
-    box.button(button).click()
 
 
 def _file_with_unknown_key(tmp_path: Path, name: str = "Parameter.ini") -> tuple[Path, bytes]:
