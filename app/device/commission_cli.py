@@ -118,7 +118,9 @@ def run_commission(args: argparse.Namespace, data_folder: Callable[[], Path]) ->
             run.progress.end()
             cause = failure.__cause__
             state = cause.state if isinstance(cause, CommissionFailed) else ControllerFileState.UNKNOWN
-            extra = {**report, "uploaded": False, "verified": False, "state": state.value}
+            # "uploaded": whether INI holds the new file now (null: not known), as `state` says in words.
+            holds_new = None if state is ControllerFileState.UNKNOWN else state is ControllerFileState.NEW
+            extra = {**report, "uploaded": holds_new, "verified": False, "state": state.value}
             failure.extra = {**getattr(failure, "extra", {}), **extra}  # type: ignore[attr-defined]
             # Where it still holds its previous file there is nothing to put back.
             if not run.json and state is not ControllerFileState.PREVIOUS:

@@ -162,6 +162,7 @@ def test_a_failed_upload_reports_the_controller_s_state_and_the_way_back(
     )
     result = json.loads(out)
     assert code == EXIT_FAILED and result["state"] == "other" and result["verified"] is False
+    assert result["uploaded"] is False  # INI holds neither file: not the new one
     assert (
         "verification failed" in result["error"]
         and "neither its previous one nor the new one" in result["error"]
