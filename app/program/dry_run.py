@@ -29,6 +29,7 @@ STEP_LIMIT = 100_000
 LINE_MM_S = 100.0  # a straight line runs at VP % of this (protocol.md section 3)
 TURN_DEG_S = 45.0  # a pure turn of the tool, the same
 _SAMPLES = 8  # points solved along a line or an arc to estimate its joint speeds
+_LINES = frozenset({Motion.CARTESIAN_LINE, Motion.CARTESIAN_LINE_SMOOTH})
 
 
 class MoveKind(Enum):
@@ -48,7 +49,9 @@ class StopReason(Enum):
 @dataclass(frozen=True, slots=True)
 class PlannedMove:
     """One move: the line it comes from, when it starts and how long it takes (s), the joints (°) and
-    TCP pose it ends at (pose None without kinematics), and for an arc the poses along it."""
+    TCP pose it ends at (pose None without kinematics), and for an arc the poses along it. `reachable`
+    False (only where the dry run keeps going past such a move): the pose (or a point of the arc) is out
+    of reach; the arm stays where it was (`joints`) and the move takes no time."""
 
     line: int | None
     kind: MoveKind
@@ -59,6 +62,7 @@ class PlannedMove:
     pose: Pose | None
     within_limits: bool
     path: tuple[Pose, ...] = ()
+    reachable: bool = True
 
 
 @dataclass(frozen=True, slots=True)
@@ -208,6 +212,7 @@ class _Planner:
         self.joints = tuple(float(v) for v in first)
         self.moves: list[PlannedMove] = []
         self.notes: list[Note] = []
+        self.keep_going = False  # past an unreachable target (a move recorded as not reached)
 
     def _kinematics(self) -> Kinematics | None:
         if self.m.h0_changed and self.kin is not None:
@@ -228,9 +233,9 @@ class _Planner:
         return all(self.m.params.limits[j].contains(a) for j, a in enumerate(joints))
 
     def _record(self, line: int | None, kind: MoveKind, code: str, seconds: float, joints: tuple[float, ...],
-                pose: Pose | None, path: tuple[Pose, ...] = ()) -> None:  # fmt: skip
+                pose: Pose | None, path: tuple[Pose, ...] = (), reachable: bool = True) -> None:  # fmt: skip
         self.moves.append(PlannedMove(line, kind, code, self.m.now_s, seconds, joints, pose,
-                                      self._within_limits(joints), path))  # fmt: skip
+                                      self._within_limits(joints), path, reachable))  # fmt: skip
         self.m.now_s += seconds
         self.joints = joints
 
@@ -267,7 +272,8 @@ class _Planner:
         pose = Pose(v[Axis.X], v[Axis.Y], v[Axis.Z], v[Axis.A], v[Axis.B], v[Axis.C], v[Axis.D])
         solved = kin.ik(pose, self.joints).joints
         if solved is None:
-            return "the target is out of reach"
+            kind = MoveKind.LINE if move.motion in _LINES else MoveKind.POINT_TO_POINT
+            return self._unreachable(line, kind, move.motion.value, pose, (), "the target is out of reach")
         s = self.m.speeds
         if move.motion in (Motion.CARTESIAN_PTP, Motion.CARTESIAN_PTP_DIRECT):
             accel = s.ac if move.motion is Motion.CARTESIAN_PTP else math.inf
@@ -296,10 +302,21 @@ class _Planner:
         for pose in [*path.poses[step::step], path.poses[-1]]:
             solved = kin.ik(pose, samples[-1]).joints
             if solved is None:
-                return "a point of the arc is out of reach"
+                why = "a point of the arc is out of reach"
+                return self._unreachable(line, MoveKind.ARC, "G06 DEGREE", path.poses[-1], path.poses, why)
             samples.append(solved)
         seconds = self._path_time(path.length, LINE_MM_S, samples, True)
         self._record(line, MoveKind.ARC, "G06 DEGREE", seconds, samples[-1], path.poses[-1], path.poses)
+        return None
+
+    def _unreachable(
+        self, line: int | None, kind: MoveKind, code: str, pose: Pose, path: tuple[Pose, ...], why: str
+    ) -> str | None:
+        """`why`, or with `keep_going` None: the move recorded as not reached and a note of it."""
+        if not self.keep_going:
+            return why
+        self._record(line, kind, code, 0.0, self.joints, pose, path, reachable=False)
+        self.notes.append(Note(line, f"{why}: the arm stays where it was"))
         return None
 
     def _path_time(
@@ -339,10 +356,13 @@ def dry_run(
     inputs: Sequence[bool] | None = None,
     files: Mapping[int, Program] | None = None,
     step_limit: int = STEP_LIMIT,
+    keep_going: bool = False,
 ) -> DryRun:
     """Run `program` without a controller from `start_joints` (default: the power-on angles). `kinematics`:
     the arm's (default: built from `params`; without it Cartesian moves are faults). `inputs`: the levels
-    of P0–P31 (default all high). `files`: the run files FLTAB may jump to. Never raises for any program."""
+    of P0–P31 (default all high). `files`: the run files FLTAB may jump to. `keep_going`: an unreachable
+    target (or arc point) is recorded as a move not reached and the run goes on (the path preview marks
+    it), instead of ending the run as the controller would. Never raises for any program."""
     if kinematics is None:
         from app.robot.kinematics.backends import make_kinematics
 
@@ -352,6 +372,7 @@ def dry_run(
             kinematics = None
     machine = PreviewMachine(params, inputs, files)
     planner = _Planner(machine, kinematics, start_joints)
+    planner.keep_going = keep_going
     interpreter = Interpreter(program, machine)
     stop, fault = StopReason.STEP_LIMIT, None
     while interpreter.steps < step_limit:
