@@ -423,4 +423,3 @@ def _quote(program: Program | None, line: int | None) -> str:
         return line_echo(program.line(line))
     except IndexError:
         return ""
-

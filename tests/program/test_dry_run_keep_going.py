@@ -1,4 +1,4 @@
-"""The dry run past an unreachable target, as the path preview runs it: the move is recorded as not reached."""
+"""The dry run past an unreachable target, as the path preview runs it: a move recorded as not reached."""
 
 from __future__ import annotations
 
@@ -13,11 +13,7 @@ pytestmark = pytest.mark.kinematics
 
 PARAMS = vendor_parameters()
 KIN = make_kinematics(PARAMS)
-TEXT = (
-    "G20 X=300 Y=100 Z=400 A=0 B=180 C=0 D=0\n"
-    "G21 X=3000 Y=0 Z=400 A=0 B=180 C=0 D=0\n"
-    "G00 J1=10\n"
-)
+TEXT = "G20 X=300 Y=100 Z=400 A=0 B=180 C=0 D=0\nG21 X=3000 Y=0 Z=400 A=0 B=180 C=0 D=0\nG00 J1=10\n"
 
 
 def test_without_keep_going_the_run_ends_at_the_unreachable_line() -> None:
