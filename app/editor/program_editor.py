@@ -46,12 +46,22 @@ class ProgramEditor(QWidget):
         layout.addWidget(self.find_bar)
         self.completion = ProgramCompleter(self.view)
         self.hover_help = HoverHelp(self.view)
+        self._added: dict[object, tuple[Finding, ...]] = {}  # others' findings (the path preview), by source
 
     @property
     def findings(self) -> tuple[Finding, ...]:
         """The findings of the latest check (of the text as it stands only where `live_check.current`)."""
         result = self.live_check.result
-        return result.findings if result is not None else ()
+        own = result.findings if result is not None else ()
+        known = {(f.code, f.line) for f in own}
+        added = [f for found in self._added.values() for f in found if (f.code, f.line) not in known]
+        return own + tuple(added)
+
+    def add_findings(self, source: object, findings: Iterable[Finding]) -> None:
+        """Findings `source` worked out for this text (the path preview's dry run), shown with the
+        checker's until `source` adds others; one the checker reports too (code and line) is shown once."""
+        self._added[source] = tuple(findings)
+        self._show(self.findings)
 
     def set_text(self, text: str) -> None:
         """A new text (undo history cleared). A long one is coloured first screen first, the rest
@@ -108,9 +118,12 @@ class ProgramEditor(QWidget):
         return [f.fix for f in self.findings if f.code == finding.code and f.fix is not None]
 
     @Slot(object)
-    def _on_checked(self, result: CheckResult) -> None:
-        self.view.show_findings(result.findings)
-        self.findings_changed.emit(result.findings)
+    def _on_checked(self, _result: CheckResult) -> None:
+        self._show(self.findings)
+
+    def _show(self, findings: tuple[Finding, ...]) -> None:
+        self.view.show_findings(findings)
+        self.findings_changed.emit(findings)
 
 
 class _FirstPaint(QObject):

@@ -1,0 +1,147 @@
+"""The path preview: the program in the editor dry-run into TCP segments where the robot model's forward
+kinematics puts them, the ghost at the line under the cursor, a click on a target going to its line, and
+lines the dry run cannot place marked in the path and listed in the Problems panel."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PySide6.QtCore import QObject, Signal
+from PySide6.QtGui import QTextCursor
+
+from app.editor.path_preview import PathPreview
+from app.editor.problems_panel import ProblemsPanel
+from app.editor.program_editor import ProgramEditor
+from app.program.dry_run import MoveKind
+from app.robot.params.document import vendor_parameters
+from app.ui.robot_model import RobotModel
+
+DATA = Path(__file__).parents[1] / "program" / "data"
+OUT_OF_REACH = (
+    "G20 X=300 Y=100 Z=400 A=0 B=180 C=0 D=0\n"
+    "G21 X=3000 Y=0 Z=400 A=0 B=180 C=0 D=0\n"  # 3 m away
+    "G00 J2'200\n"  # after a Cartesian move: the checker cannot tell J2, the dry run can
+    "G00 J1=10 J2=0\n"
+)
+
+
+class RecordingView(QObject):
+    """Stands in for the arm view where only what the preview hands it matters."""
+
+    point_clicked = Signal(int)
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.segments: list = []
+        self.ghost: tuple[float, ...] | None = None
+
+    def set_path(self, segments: Sequence) -> None:
+        self.segments = list(segments)
+
+    def set_ghost(self, degrees: Sequence[float] | None) -> None:
+        self.ghost = None if degrees is None else tuple(degrees)
+
+
+@pytest.fixture
+def robot(qtbot) -> RobotModel:
+    return RobotModel(vendor_parameters())
+
+
+@pytest.fixture
+def editor(qtbot) -> ProgramEditor:
+    widget = ProgramEditor(debounce_ms=20)
+    qtbot.addWidget(widget)
+    return widget
+
+
+def _preview(qtbot, editor: ProgramEditor, robot: RobotModel, text: str) -> tuple[PathPreview, RecordingView]:
+    view = RecordingView()
+    preview = PathPreview(view, robot.parameters, editor, debounce_ms=20)
+    editor.set_parameters(robot.parameters)
+    editor.set_text(text)
+    preview.set_editor(editor)
+    qtbot.waitUntil(lambda: preview.current and not preview.pending, timeout=10_000)
+    return preview, view
+
+
+def _xyz(robot: RobotModel, joints: Sequence[float]) -> np.ndarray:
+    pose = robot.kinematics.fk(joints)
+    return np.array([pose.x, pose.y, pose.z])
+
+
+def test_the_vendors_arc_has_its_points_where_the_robot_model_puts_them(qtbot, editor, robot) -> None:
+    preview, view = _preview(qtbot, editor, robot, (DATA / "vendor_arc.txt").read_text(encoding="utf-8"))
+    line, arc = view.segments
+    moves = preview.plan.run.moves
+    assert (line.kind, line.line, arc.kind, arc.line) == (MoveKind.LINE, 1, MoveKind.ARC, 4)
+    start = _xyz(robot, vendor_parameters().power_on_angles)
+    assert np.allclose(line.points, [start, _xyz(robot, moves[0].joints)], atol=1e-6)
+    assert np.allclose(line.points[-1], (200, 0, 200), atol=1e-3)
+    # The circle through (200,0,200) (300,100,200) (400,0,200): centre (300,0,200), radius 100; 300° of it
+    # at UNIT=1 mm is 523.6 mm, so 524 steps and 525 points.
+    assert len(arc.points) == math.ceil(100 * math.radians(300)) + 1 == 525
+    assert np.allclose(np.linalg.norm(arc.points - (300, 0, 200), axis=1), 100, atol=1e-6)
+    assert np.allclose(arc.points[:, 2], 200, atol=1e-6)
+    assert np.allclose(arc.points[0], line.points[-1], atol=1e-3)
+    assert np.allclose(arc.points[-1], _xyz(robot, moves[1].joints), atol=1e-3)  # the joints reach the end
+    assert line.reachable and arc.reachable and editor.findings == ()
+
+
+def test_clicking_a_target_point_puts_the_cursor_on_its_line(qtbot, editor, robot) -> None:
+    _, view = _preview(qtbot, editor, robot, (DATA / "vendor_arc.txt").read_text(encoding="utf-8"))
+    view.point_clicked.emit(4)
+    cursor = editor.view.textCursor()
+    assert (cursor.blockNumber() + 1, cursor.positionInBlock()) == (4, 0)
+    view.point_clicked.emit(1)
+    assert editor.view.textCursor().blockNumber() == 0
+
+
+def test_the_ghost_stands_at_the_target_of_the_line_under_the_cursor(qtbot, editor, robot) -> None:
+    text = "G00 J1=30 J2=10\nG07 VP=50\nG01 J1=-20\n"
+    _, view = _preview(qtbot, editor, robot, text)
+    editor.view.go_to(1, 3)
+    assert view.ghost == pytest.approx((30, 10, -90, 0, -90, 0))
+    editor.view.go_to(2, 1)  # a setting: nothing to show
+    assert view.ghost is None
+    editor.view.go_to(3, 1)
+    assert view.ghost == pytest.approx((-20, 10, -90, 0, -90, 0))
+
+
+def test_an_unreachable_target_is_marked_and_listed_in_the_problems_panel(qtbot, editor, robot) -> None:
+    problems = ProblemsPanel()
+    qtbot.addWidget(problems)
+    problems.set_editor(editor)
+    _, view = _preview(qtbot, editor, robot, OUT_OF_REACH)
+    qtbot.waitUntil(lambda: editor.live_check.current, timeout=10_000)
+    placed = [(s.line, s.kind, s.reachable) for s in view.segments]
+    assert placed == [
+        (1, MoveKind.POINT_TO_POINT, True),
+        (2, MoveKind.LINE, False),
+        (3, MoveKind.JOINT, False),  # J2 ends outside its soft limits
+        (4, MoveKind.JOINT, True),
+    ]
+    missed = view.segments[1]
+    assert np.allclose(missed.points[0], view.segments[0].points[-1])  # the arm stays where it was
+    assert missed.points[-1][0] == pytest.approx(3000)
+    listed = {(problems.model.finding(row).code, problems.model.finding(row).line)
+              for row in range(problems.model.rowCount())}  # fmt: skip
+    assert {("P017", 2), ("P010", 3)} <= listed
+    assert [(f.code, f.line) for f in editor.findings].count(("P017", 2)) == 1  # the checker's, or ours: once
+    p010 = next(f for f in editor.findings if f.code == "P010")
+    assert "J2" in p010.message.en and "dry run" in p010.message.en
+
+
+def test_an_edit_is_planned_again_after_the_pause(qtbot, editor, robot) -> None:
+    preview, view = _preview(qtbot, editor, robot, "G00 J1=30\n")
+    assert [s.line for s in view.segments] == [1]
+    cursor = editor.view.textCursor()
+    cursor.movePosition(QTextCursor.MoveOperation.End)
+    cursor.insertText("G00 J1=0\n")
+    assert not preview.current
+    qtbot.waitUntil(lambda: preview.current and not preview.pending, timeout=10_000)
+    assert [s.line for s in view.segments] == [1, 2]
+    assert np.allclose(view.segments[1].points[-1], _xyz(robot, vendor_parameters().power_on_angles))
