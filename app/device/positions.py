@@ -14,10 +14,12 @@ POSITION_QUERY_NAMES = tuple(f"J{j}" for j in range(1, JOINTS + 1))
 @dataclass(frozen=True, slots=True)
 class JointPositions:
     """Position counters of J1…J6 in pulses (None: not reported yet), with the monotonic time of the
-    newest report."""
+    newest report; `stale_since` (wall time, as `time.time()`) where the arm may have moved since without
+    a report (`Session.positions` fills it in; None: current, as far as the session knows)."""
 
     pulses: tuple[int | None, ...]
     time: float
+    stale_since: float | None = None
 
     def degrees(self, params: RobotParameters) -> tuple[float | None, ...]:
         return tuple(
@@ -27,6 +29,14 @@ class JointPositions:
     @property
     def complete(self) -> bool:
         return all(p is not None for p in self.pulses)
+
+
+def closes_reading(message: Message) -> bool:
+    """The reply that ends a poll round (`J6=`, the last asked), or teach output: a whole reading, the one
+    taken into the history."""
+    if isinstance(message, ValueReply):
+        return message.name.upper() == POSITION_QUERY_NAMES[-1]
+    return isinstance(message, TeachPosition) and message.form is TeachForm.JOINT
 
 
 class PositionTracker:

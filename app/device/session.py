@@ -13,7 +13,7 @@ import logging
 import threading
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TypeVar
 
 import serial
@@ -40,8 +40,11 @@ from app.device.jobs import Job, JobFailed, JobRunner
 from app.device.link import Direction, Link, LinkError, Origin, Traffic, open_serial
 from app.device.messages import ControlByte, Message, Mode, ModeReport, TeachPosition, ValueReply
 from app.device.motion_commands import MotionCommands
+from app.device.motion_lines import moves_arm
+from app.device.position_history import MAX_RATE_HZ, PositionHistory
+from app.device.position_polling import PositionPolling
 from app.device.position_trust import PositionTrust, TrustWatch
-from app.device.positions import POSITION_QUERY_NAMES, JointPositions, PositionTracker
+from app.device.positions import POSITION_QUERY_NAMES, JointPositions, PositionTracker, closes_reading
 from app.device.replies import MODE_QUERY, MessageLog, answered_kind
 from app.findings import Text
 from app.robot.params.model import RobotParameters
@@ -61,7 +64,8 @@ _CONTROL_BYTES = frozenset(b.value for b in ControlByte if b is not ControlByte.
 @dataclass(frozen=True, slots=True)
 class SessionOptions:
     poll_hz: float = conventions.POLL_HZ_DEFAULT
-    position_hz: float = 10.0  # `P=J#` while position polling is on (jogging)
+    position_hz: float = 10.0  # `P=J#` rounds per second while positions are polled (position_polling.py)
+    poll_positions_in_programs: bool = True  # also in run and homing mode, until found unanswered there
     encoding: str = conventions.WIRE_ENCODING_DEFAULT
 
 
@@ -94,7 +98,8 @@ class Session(MotionCommands):
         self._file_cut_at: float | None = None  # when a link last ended in file mode (see _await_cut_body)
         self._positions = PositionTracker()
         self._trust = TrustWatch()
-        self._position_polling = False
+        self._position_polling = PositionPolling(poll_programs=options.poll_positions_in_programs)
+        self.history = PositionHistory(rate_hz=max(MAX_RATE_HZ, options.position_hz))  # every whole reading
         self._port: serial.SerialBase | None = None  # kept after a loss, to reopen the same adapter
         self._closer: threading.Thread | None = None
         self._stop = threading.Event()
@@ -153,6 +158,7 @@ class Session(MotionCommands):
             before, self._mode = self._mode, mode
             self._file_text_sent = False
             self.log.values_answered(mode not in _DEAF_TO_LINES)
+        self._position_polling.mode_seen(mode)
         self._emit(ModeChanged(mode))
         self._emit_trust(self._trust.mode_seen(before, mode))
 
@@ -229,6 +235,7 @@ class Session(MotionCommands):
         self.log.values_answered(True)  # the mode is not known: debug, run and homing answer `P=`
         self.log.forget()  # nothing sent on the last link will be answered on this one
         self._positions.forget()
+        self._position_polling.forget()
         self._set_state(SessionState.ONLINE)
         self._send_query(Origin.POLL)
 
@@ -302,11 +309,19 @@ class Session(MotionCommands):
                 and not self._transfer_running()
             ):
                 self._file_text_sent = True  # a file typed by hand may be under way: see _polling_active
+            if (
+                traffic.origin is not Origin.POLL
+                and self._mode is not Mode.FILE
+                and not self._transfer_running()
+                and moves_arm(traffic.data)
+            ):
+                self._position_polling.motion_sent()  # jogs, steps, moves typed or taught: positions polled
             params = self.parameters
             changed = self._trust.sent(traffic.data, params is None or params.soft_reset_enabled)
             if changed is PositionTrust.NOT_HOMED:
                 # The counters restart at `_rePosJ#`: what was read before no longer holds.
                 self._positions.forget()
+                self._position_polling.forget()
                 self._emit(PositionChanged(self._positions.current()))
             self._emit_trust(changed)
 
@@ -325,7 +340,12 @@ class Session(MotionCommands):
                     self._set_state(SessionState.ONLINE)
                 if changed_health or self._answered % 4 == 1:
                     self._emit(HealthChanged(self._answered, self._missed))
-            positions = self._positions.update(message, time.monotonic(), self.parameters)
+            now = time.monotonic()
+            positions = self._positions.update(message, now, self.parameters)
+            if positions is not None:
+                self._position_polling.reading(positions.pulses, polled=isinstance(message, ValueReply))
+                if positions.complete and closes_reading(message):
+                    self.history.append(now, positions.pulses)
             self.log.add(message)  # counts off the query it answers
             self._emit(MessageReceived(message))
             if positions is not None:
@@ -400,20 +420,29 @@ class Session(MotionCommands):
 
     def _poll_positions(self) -> None:
         with self._lock:
-            if not (self._position_polling and self._polling_active() and self._mode is Mode.DEBUG):
+            if not (self._polling_active() and self._position_polling.should_poll(self._mode)):
                 return
             link = self._link
         if link is not None:
             queries = b"".join(protocol.query(name) for name in POSITION_QUERY_NAMES)
             self.log.ask(queries, lambda data: link.send(data, Origin.POLL))  # their replies are counted off
+            self._position_polling.round_sent()
 
     def poll_positions(self, on: bool) -> None:
-        """`P=J1` … `P=J6` at `position_hz` while on and in debug mode (for jogging near limits)."""
-        self._position_polling = on
+        """`P=J1` … `P=J6` at `position_hz` in debug mode while on (the jog pad's standing request), besides
+        the polling that any motion command starts until the arm stands still (position_polling.py)."""
+        self._position_polling.requested = on
+
+    @property
+    def polling_positions(self) -> bool:
+        """Whether `P=J#` rounds go out now."""
+        with self._lock:
+            return self._polling_active() and self._position_polling.should_poll(self._mode)
 
     @property
     def positions(self) -> JointPositions:
-        return self._positions.current()
+        """The newest positions, with since when they are stale where the arm may have moved since."""
+        return replace(self._positions.current(), stale_since=self._position_polling.stale_since())
 
     @property
     def position_trust(self) -> PositionTrust:

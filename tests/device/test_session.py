@@ -285,6 +285,8 @@ def test_positions_are_polled_while_jogging(sim) -> None:
     assert session.positions.pulses[0] == round(controller.joints_pulses[0])
     assert events.of(PositionChanged)
     session.poll_positions(False)
+    # The jog itself keeps positions polled until they have stood still for a second (the clock stands).
+    assert wait_until(lambda: not session.polling_positions, timeout=4)
     count = events.sent().count(b"P=J1")
     polls = events.sent().count(b"\x05")
     # The same poller thread asks 0x05 at 20 Hz: six more of them span two position periods (10 Hz).

@@ -1,0 +1,117 @@
+"""When the session polls `P=J1` … `P=J6`, and since when the positions it holds are no longer current."""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable
+
+from app.device.messages import Mode
+
+STILL_S = 1.0  # polling stops once the positions have not changed for this long after the last motion
+STALE_AFTER_S = 0.5  # a position is stale once the arm may have moved this long without a reading
+DEAF_ROUNDS = 5  # poll rounds without one `J#=` reply after which a run or homing mode is taken as deaf
+# Modes in which the arm moves by itself (a program, homing, reset) rather than on the host's commands.
+_MOVING_MODES = frozenset({Mode.RUN, Mode.HOMING, Mode.RESET})
+_PROGRAM_MODES = frozenset({Mode.RUN, Mode.HOMING})
+
+
+class PositionPolling:
+    """Fed the motion commands sent, the readings and the modes seen; thread-safe.
+
+    Debug mode: polls while asked to (`requested`) and from any motion command until the positions have
+    stood still for `STILL_S`. Run and homing mode: polls throughout, unless `DEAF_ROUNDS` rounds went
+    unanswered there (teach and echo output are then all there is). Staleness: from the first moment the
+    arm may have moved after the newest reading (a motion command, a program mode entered, or the reading
+    itself in a program mode, where the arm runs on), once no reading has followed for `STALE_AFTER_S`."""
+
+    def __init__(
+        self,
+        clock: Callable[[], float] = time.monotonic,
+        wall: Callable[[], float] = time.time,
+        poll_programs: bool = True,
+    ) -> None:
+        self._clock = clock
+        self._wall = wall
+        self._poll_programs = poll_programs
+        self._lock = threading.Lock()
+        self.requested = False  # `Session.poll_positions(True)`: the jog pad's standing request
+        self._moving = False  # a motion command was sent and the arm has not stood still since
+        self._changed_at = 0.0  # monotonic: the last motion command or change of position
+        self._last: tuple[int | None, ...] | None = None
+        self._unanswered_rounds = 0
+        self._mode: Mode | None = None
+        self._updated_at: float | None = None  # wall: the newest reading
+        self._moved_at: float | None = None  # wall: the arm may have moved since (None: not since the newest)
+
+    # --- fed by the session ----------------------------------------------------------------------
+    def motion_sent(self) -> None:
+        with self._lock:
+            self._moving = True
+            self._changed_at = self._clock()
+            if self._moved_at is None:
+                self._moved_at = self._wall()
+
+    def mode_seen(self, mode: Mode | None) -> None:
+        with self._lock:
+            if mode is self._mode:
+                return
+            self._mode = mode
+            self._unanswered_rounds = 0
+            if (mode is None or mode in _MOVING_MODES) and self._moved_at is None:
+                self._moved_at = self._wall()  # the arm runs on its own, or the link is gone
+
+    def round_sent(self) -> None:
+        with self._lock:
+            self._unanswered_rounds += 1
+
+    def reading(self, pulses: tuple[int | None, ...], polled: bool) -> None:
+        """New positions from a `J#=` reply (`polled`) or teach or echo output."""
+        with self._lock:
+            if polled:
+                self._unanswered_rounds = 0
+            if pulses != self._last:
+                self._changed_at = self._clock()
+                self._last = pulses
+            self._updated_at = self._wall()
+            arm_runs_on = self._mode in _MOVING_MODES or self._moving
+            self._moved_at = self._updated_at if arm_runs_on else None
+
+    def forget(self) -> None:
+        """The counters restarted (a soft reset): what was read no longer holds."""
+        with self._lock:
+            self._last = None
+            self._updated_at = None
+            self._moved_at = None
+
+    # --- asked by the session ---------------------------------------------------------------------
+    def should_poll(self, mode: Mode | None) -> bool:
+        with self._lock:
+            if mode is Mode.DEBUG:
+                if self._moving and self._clock() - self._changed_at >= STILL_S:
+                    self._moving = False
+                    if self._updated_at is not None and self._updated_at >= (self._moved_at or 0.0):
+                        self._moved_at = None  # stood still since the newest reading: that one holds
+                return self.requested or self._moving
+            if mode in _PROGRAM_MODES:
+                return self._poll_programs and self._unanswered_rounds < DEAF_ROUNDS
+            return False
+
+    @property
+    def moving(self) -> bool:
+        """A motion command was sent and the arm has not yet been seen standing still for `STILL_S`."""
+        with self._lock:
+            return self._moving and self._clock() - self._changed_at < STILL_S
+
+    @property
+    def updated_at(self) -> float | None:
+        with self._lock:
+            return self._updated_at
+
+    def stale_since(self) -> float | None:
+        """The wall time since which the positions are not known to be current; None while they are."""
+        with self._lock:
+            moved = self._moved_at
+            if moved is None or self._wall() - moved < STALE_AFTER_S:
+                return None
+            return moved
