@@ -1,0 +1,508 @@
+"""Live plots of J1–J6: pulses and speeds against time, pulled from the position history on a timer.
+
+`PulsePlot(history)` draws what `history.window(seconds)` returns (times in the session's monotonic
+seconds, pulses (N, 6)) at 20 Hz while it is shown. The x axis is the local clock. The API for the
+window: `set_history`, `set_limits` (pulses, from `limits_in_pulses(params)`), `set_window_minutes`,
+`set_paused`, `set_joint_visible`, `set_view`, `export_csv`, `export_png`; `exported(Path)` and
+`export_failed(str)` tell how an export ended.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from enum import Enum
+from pathlib import Path
+
+import numpy as np
+import pyqtgraph as pg
+from pyqtgraph.exporters import ImageExporter
+from PySide6.QtCore import QPointF, Qt, QTimer, Signal, Slot
+from PySide6.QtGui import QColor, QHideEvent, QIcon, QImage, QPalette, QPixmap, QShowEvent
+from PySide6.QtWidgets import (
+    QCheckBox,
+    QComboBox,
+    QFileDialog,
+    QHBoxLayout,
+    QLabel,
+    QPushButton,
+    QSizePolicy,
+    QTabWidget,
+    QVBoxLayout,
+    QWidget,
+)
+
+from app.robot.params.model import RobotParameters
+from app.widgets.background import BackgroundCall, Outcome
+from app.widgets.pulse_series import (
+    JOINT_COUNT,
+    PulseSource,
+    hold_gaps,
+    in_range,
+    nearest,
+    speeds,
+    wall_time_text,
+    write_csv,
+)
+
+REFRESH_HZ = 20
+WINDOW_MINUTES = (1, 5, 10, 30, 60)
+DEFAULT_WINDOW_MINUTES = 10
+# Distinct on a light and on a dark background; the check boxes show the same colours.
+JOINT_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b")
+
+
+class PlotView(Enum):
+    PULSES = 0
+    SPEED = 1
+
+
+def limits_in_pulses(params: RobotParameters) -> list[tuple[int, int]]:
+    """Each joint's soft limits (negative, positive) in pulses, for `set_limits`."""
+    return [
+        (
+            params.degrees_to_pulses(j, params.limit(j).negative),
+            params.degrees_to_pulses(j, params.limit(j).positive),
+        )
+        for j in range(1, JOINT_COUNT + 1)
+    ]
+
+
+def _swatch(colour: str) -> QIcon:
+    pixmap = QPixmap(12, 12)
+    pixmap.fill(QColor(colour))
+    return QIcon(pixmap)
+
+
+class PulsePlot(QWidget):
+    """J1–J6 in pulses (one tab) and pulses/s (the other), x linked; see the module's docstring."""
+
+    exported = Signal(object)  # Path written
+    export_failed = Signal(str)  # why, in words
+
+    def __init__(
+        self,
+        history: PulseSource | None = None,
+        parent: QWidget | None = None,
+        *,
+        clock: Callable[[], float] = time.monotonic,
+        wall_offset: float | None = None,
+    ) -> None:
+        super().__init__(parent)
+        self.setObjectName("pulse_plot")
+        self._history = history
+        self._clock = clock
+        # history times + offset = seconds since the epoch, which the date axis shows as local time
+        self.wall_offset = time.time() - time.monotonic() if wall_offset is None else wall_offset
+        self._window_s = DEFAULT_WINDOW_MINUTES * 60.0
+        self._paused = False
+        self._following = True
+        self._limits: list[tuple[float, float]] | None = None
+        self._times = np.empty(0)
+        self._pulses = np.empty((0, JOINT_COUNT))
+        self._speed_times = np.empty(0)
+        self._speeds = np.empty((0, JOINT_COUNT))
+        self._shown_key: tuple[int, float] | None = None
+        self._cursor_x: float | None = None
+        self._saver = BackgroundCall("plot-export", self)
+        self._saver.finished.connect(self._on_saved)
+
+        self._timer = QTimer(self)
+        self._timer.setInterval(round(1000 / REFRESH_HZ))
+        self._timer.timeout.connect(self.refresh)
+
+        self._build()
+        self._update_cursor_text()
+
+    # --- building -------------------------------------------------------------------------------------
+    def _build(self) -> None:
+        palette = self.palette()
+        background = palette.color(QPalette.ColorRole.Base)
+        ink = palette.color(QPalette.ColorRole.Text)
+
+        self._plots: dict[PlotView, pg.PlotWidget] = {}
+        self._curves: dict[PlotView, list[pg.PlotDataItem]] = {}
+        self._cursor_lines: dict[PlotView, pg.InfiniteLine] = {}
+        self.tabs = QTabWidget(self)
+        self.tabs.setDocumentMode(True)
+        titles = {PlotView.PULSES: self.tr("Pulses"), PlotView.SPEED: self.tr("Speed")}
+        units = {PlotView.PULSES: self.tr("pulses"), PlotView.SPEED: self.tr("pulses/s")}
+        for view in PlotView:
+            widget = pg.PlotWidget(axisItems={"bottom": pg.DateAxisItem(orientation="bottom")})
+            widget.setObjectName(f"pulse_plot_{view.name.lower()}")
+            widget.setBackground(background)
+            widget.setMinimumSize(160, 100)
+            item = widget.getPlotItem()
+            for side in ("left", "bottom"):
+                axis = item.getAxis(side)
+                axis.setPen(ink)
+                axis.setTextPen(ink)
+            item.setLabel("left", units[view])
+            item.showGrid(x=True, y=True, alpha=0.25)
+            item.setDownsampling(auto=True, mode="peak")
+            item.setClipToView(True)
+            item.setMenuEnabled(False)
+            box = item.getViewBox()
+            box.setAutoVisible(y=True)
+            box.enableAutoRange(axis=pg.ViewBox.YAxis)
+            box.sigRangeChangedManually.connect(self._on_range_changed_by_hand)
+            self._curves[view] = [
+                item.plot(pen=pg.mkPen(colour, width=1), skipFiniteCheck=True, name=f"J{j}")
+                for j, colour in enumerate(JOINT_COLOURS, start=1)
+            ]
+            line = pg.InfiniteLine(
+                angle=90, movable=False, pen=pg.mkPen(ink, width=1, style=Qt.PenStyle.DotLine)
+            )
+            line.setVisible(False)
+            item.addItem(line, ignoreBounds=True)
+            self._cursor_lines[view] = line
+            widget.scene().sigMouseMoved.connect(self._on_mouse_moved)
+            self._plots[view] = widget
+            self.tabs.addTab(widget, titles[view])
+        self._plots[PlotView.SPEED].setXLink(self._plots[PlotView.PULSES])
+        self.tabs.currentChanged.connect(self._on_tab_changed)
+
+        pulses_item = self._plots[PlotView.PULSES].getPlotItem()
+        self._limit_lines: list[tuple[pg.InfiniteLine, pg.InfiniteLine]] = []
+        for colour in JOINT_COLOURS:
+            pair = tuple(
+                pg.InfiniteLine(
+                    angle=0, movable=False, pen=pg.mkPen(colour, width=1, style=Qt.PenStyle.DashLine)
+                )
+                for _ in range(2)
+            )
+            for line in pair:
+                line.setVisible(False)
+                pulses_item.addItem(line, ignoreBounds=True)
+            self._limit_lines.append(pair)  # type: ignore[arg-type]
+
+        self.window_box = QComboBox(self)
+        self.window_box.setObjectName("pulse_plot_window")
+        for minutes in WINDOW_MINUTES:
+            self.window_box.addItem(self.tr("{minutes} min").format(minutes=minutes), minutes)
+        self.window_box.setCurrentIndex(WINDOW_MINUTES.index(DEFAULT_WINDOW_MINUTES))
+        self.window_box.setToolTip(self.tr("How much of the past the plots show"))
+        self.window_box.currentIndexChanged.connect(self._on_window_chosen)
+
+        self.pause_button = QPushButton(self.tr("Pause"), self)
+        self.pause_button.setCheckable(True)
+        self.pause_button.setToolTip(self.tr("Freeze the plots; positions are still recorded"))
+        self.pause_button.toggled.connect(self.set_paused)
+
+        self.follow_button = QPushButton(self.tr("Follow"), self)
+        self.follow_button.setCheckable(True)
+        self.follow_button.setChecked(True)
+        self.follow_button.setToolTip(
+            self.tr("Keep the newest samples in view (zooming or panning stops it)")
+        )
+        self.follow_button.toggled.connect(self.set_following)
+
+        self.csv_button = QPushButton(self.tr("CSV…"), self)
+        self.csv_button.setToolTip(self.tr("Save the samples of the visible time range as CSV"))
+        self.csv_button.clicked.connect(lambda: self.export_csv())
+        self.png_button = QPushButton(self.tr("PNG…"), self)
+        self.png_button.setToolTip(self.tr("Save the plot as shown as a PNG image"))
+        self.png_button.clicked.connect(lambda: self.export_png())
+
+        self.joint_boxes: list[QCheckBox] = []
+        joints = QHBoxLayout()
+        joints.setContentsMargins(0, 0, 0, 0)
+        for j, colour in enumerate(JOINT_COLOURS, start=1):
+            box = QCheckBox(f"J{j}", self)
+            box.setObjectName(f"pulse_plot_j{j}")
+            box.setIcon(_swatch(colour))
+            box.setChecked(True)
+            box.setToolTip(self.tr("Show or hide J{joint}").format(joint=j))
+            box.toggled.connect(lambda shown, joint=j: self.set_joint_visible(joint, shown))
+            joints.addWidget(box)
+            self.joint_boxes.append(box)
+        joints.addStretch(1)
+
+        controls = QHBoxLayout()
+        controls.setContentsMargins(0, 0, 0, 0)
+        for widget in (
+            self.window_box,
+            self.pause_button,
+            self.follow_button,
+            self.csv_button,
+            self.png_button,
+        ):
+            controls.addWidget(widget)
+        controls.addStretch(1)
+
+        self.cursor_label = QLabel(self)
+        self.cursor_label.setObjectName("pulse_plot_cursor")
+        self.cursor_label.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        self.cursor_label.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Preferred)
+
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(2, 2, 2, 2)
+        layout.setSpacing(2)
+        layout.addLayout(controls)
+        layout.addLayout(joints)
+        layout.addWidget(self.tabs, 1)
+        layout.addWidget(self.cursor_label)
+
+    # --- the API for the window -------------------------------------------------------------------------
+    def set_history(self, history: PulseSource | None) -> None:
+        self._history = history
+        self._shown_key = None
+        if history is None:
+            self._show(np.empty(0), np.empty((0, JOINT_COUNT)))
+        else:
+            self.refresh()
+
+    def set_limits(self, limits: Sequence[tuple[float, float]] | None) -> None:
+        """Each joint's soft limits (negative, positive) in pulses, drawn as dashed lines; None: none."""
+        self._limits = None if limits is None else [(float(n), float(p)) for n, p in limits]
+        for j, pair in enumerate(self._limit_lines):
+            for line, value in zip(pair, self._limits[j] if self._limits else (None, None), strict=True):
+                if value is not None:
+                    line.setValue(value)
+            self._update_limit_visibility(j + 1)
+
+    def limit_lines(self, joint: int) -> tuple[pg.InfiniteLine, pg.InfiniteLine]:
+        return self._limit_lines[joint - 1]
+
+    @property
+    def window_seconds(self) -> float:
+        return self._window_s
+
+    def set_window_minutes(self, minutes: int) -> None:
+        self.window_box.setCurrentIndex(WINDOW_MINUTES.index(minutes))  # -> _on_window_chosen
+
+    @property
+    def paused(self) -> bool:
+        return self._paused
+
+    @Slot(bool)
+    def set_paused(self, paused: bool) -> None:
+        """Paused, the plots keep what they show (zoom and pan still work); the history goes on recording."""
+        self._paused = paused
+        self.pause_button.blockSignals(True)
+        self.pause_button.setChecked(paused)
+        self.pause_button.blockSignals(False)
+        self.pause_button.setText(self.tr("Resume") if paused else self.tr("Pause"))
+        if not paused:
+            self.refresh()
+
+    @property
+    def following(self) -> bool:
+        return self._following
+
+    @Slot(bool)
+    def set_following(self, following: bool) -> None:
+        """Following, the time axis ends at now and spans the window; zooming or panning by hand stops it."""
+        self._following = following
+        self.follow_button.blockSignals(True)
+        self.follow_button.setChecked(following)
+        self.follow_button.blockSignals(False)
+        if following:
+            for widget in self._plots.values():
+                widget.getPlotItem().getViewBox().enableAutoRange(axis=pg.ViewBox.YAxis)
+            self._follow()
+
+    def joint_visible(self, joint: int) -> bool:
+        return self.joint_boxes[joint - 1].isChecked()
+
+    def set_joint_visible(self, joint: int, shown: bool) -> None:
+        box = self.joint_boxes[joint - 1]
+        if box.isChecked() != shown:
+            box.setChecked(shown)  # -> here again through toggled
+            return
+        for view in PlotView:
+            self._curves[view][joint - 1].setVisible(shown)
+        self._update_limit_visibility(joint)
+
+    @property
+    def view(self) -> PlotView:
+        return PlotView(self.tabs.currentIndex())
+
+    def set_view(self, view: PlotView) -> None:
+        self.tabs.setCurrentIndex(view.value)
+
+    def plot_widget(self, view: PlotView) -> pg.PlotWidget:
+        return self._plots[view]
+
+    def curve(self, view: PlotView, joint: int) -> pg.PlotDataItem:
+        return self._curves[view][joint - 1]
+
+    def shown_samples(self) -> tuple[np.ndarray, np.ndarray]:
+        """The samples the plots hold now (history times, pulses), frozen while paused."""
+        return self._times, self._pulses
+
+    def visible_time_range(self) -> tuple[float, float]:
+        """The x range in view, in the history's seconds."""
+        low, high = self._plots[PlotView.PULSES].getPlotItem().getViewBox().viewRange()[0]
+        return low - self.wall_offset, high - self.wall_offset
+
+    def visible_samples(self) -> tuple[np.ndarray, np.ndarray]:
+        """The samples shown within the visible time range: what a CSV export writes."""
+        low, high = self.visible_time_range()
+        return in_range(self._times, self._pulses, low, high)
+
+    # --- pulling ----------------------------------------------------------------------------------------
+    @property
+    def refreshing(self) -> bool:
+        """Whether the timer pulls from the history (only while the plot is shown)."""
+        return self._timer.isActive()
+
+    def showEvent(self, event: QShowEvent) -> None:
+        super().showEvent(event)
+        self._timer.start()
+        self.refresh()
+
+    def hideEvent(self, event: QHideEvent) -> None:
+        self._timer.stop()
+        super().hideEvent(event)
+
+    @Slot()
+    def refresh(self) -> None:
+        """Pull the window from the history and redraw (the timer's slot; nothing while paused)."""
+        if self._paused:
+            return
+        if self._history is not None:
+            times, pulses = self._history.window(self._window_s)
+            key = (len(times), float(times[-1]) if len(times) else 0.0)
+            if key != self._shown_key:
+                self._shown_key = key
+                self._show(np.asarray(times, dtype=np.float64), np.asarray(pulses))
+        self._follow()
+
+    def _show(self, times: np.ndarray, pulses: np.ndarray) -> None:
+        self._times, self._pulses = times, pulses
+        self._speed_times, self._speeds = speeds(times, pulses)
+        drawn_times, drawn_pulses = hold_gaps(times, pulses)
+        self._draw(PlotView.PULSES, drawn_times, drawn_pulses)
+        self._draw(PlotView.SPEED, self._speed_times, self._speeds)
+        self._update_cursor_text()
+
+    def _draw(self, view: PlotView, times: np.ndarray, values: np.ndarray) -> None:
+        x = times + self.wall_offset
+        for j, curve in enumerate(self._curves[view]):
+            curve.setData(x, values[:, j] if len(values) else np.empty(0), skipFiniteCheck=True)
+
+    def _follow(self) -> None:
+        if not self._following or self._paused:
+            return
+        now = self._clock() + self.wall_offset
+        box = self._plots[PlotView.PULSES].getPlotItem().getViewBox()
+        box.setXRange(now - self._window_s, now, padding=0)
+
+    # --- the cursor -------------------------------------------------------------------------------------
+    @Slot(object)
+    def _on_mouse_moved(self, position: QPointF) -> None:
+        item = self._plots[self.view].getPlotItem()
+        box = item.getViewBox()
+        if not box.sceneBoundingRect().contains(position):
+            return
+        self.show_cursor_at(box.mapSceneToView(position).x())
+
+    def show_cursor_at(self, x: float | None) -> None:
+        """The cursor at `x` (the axis's seconds since the epoch); None hides it."""
+        self._cursor_x = x
+        for line in self._cursor_lines.values():
+            line.setVisible(x is not None)
+            if x is not None:
+                line.setValue(x)
+        self._update_cursor_text()
+
+    def cursor_text(self) -> str:
+        return self.cursor_label.text()
+
+    def _update_cursor_text(self) -> None:
+        x = self._cursor_x
+        speed = self.view is PlotView.SPEED
+        times, values = (self._speed_times, self._speeds) if speed else (self._times, self._pulses)
+        i = None if x is None else nearest(times + self.wall_offset, x)
+        if i is None:
+            self.cursor_label.setText(self.tr("Move the mouse over the plot to read the values."))
+            return
+        numbers = "  ".join(f"J{j} {_reading(v)}" for j, v in enumerate(values[i], start=1))
+        moment = wall_time_text(float(times[i]) + self.wall_offset)
+        if speed:
+            text = self.tr("{time}  {values} pulses/s").format(time=moment, values=numbers)
+        else:
+            text = self.tr("{time}  {values} pulses").format(time=moment, values=numbers)
+        self.cursor_label.setText(text)
+
+    # --- export -----------------------------------------------------------------------------------------
+    def choose_csv_file(self) -> Path | None:
+        """Asks where to save the CSV; tests replace it on the instance."""
+        path, _ = QFileDialog.getSaveFileName(
+            self, self.tr("Export the visible samples"), "joint-pulses.csv", self.tr("CSV files (*.csv)")
+        )
+        return Path(path) if path else None
+
+    def choose_png_file(self) -> Path | None:
+        """Asks where to save the PNG; tests replace it on the instance."""
+        path, _ = QFileDialog.getSaveFileName(
+            self, self.tr("Export the plot as an image"), "joint-pulses.png", self.tr("PNG images (*.png)")
+        )
+        return Path(path) if path else None
+
+    def export_csv(self, path: Path | None = None) -> bool:
+        """Writes the visible samples (time, J1…J6) on a worker; False when nothing was started."""
+        path = path if path is not None else self.choose_csv_file()
+        if path is None:
+            return False
+        times, pulses = self.visible_samples()
+        times, pulses = times.copy(), pulses.copy()
+        offset = self.wall_offset
+        return self._start_save(lambda: write_csv(path, times, pulses, offset))
+
+    def export_png(self, path: Path | None = None) -> bool:
+        """Renders the plot as shown (here, as Qt needs) and saves it on a worker."""
+        path = path if path is not None else self.choose_png_file()
+        if path is None:
+            return False
+        exporter = ImageExporter(self._plots[self.view].getPlotItem())
+        exporter.parameters()["antialias"] = False  # as on the screen (and 1 px lines stay their colour)
+        image = exporter.export(toBytes=True)
+        assert isinstance(image, QImage)
+        return self._start_save(lambda: _save_image(image, path))
+
+    def _start_save(self, fn: Callable[[], Path]) -> bool:
+        if not self._saver.start(fn):
+            self.export_failed.emit(self.tr("An export is still being written."))
+            return False
+        return True
+
+    @Slot(object)
+    def _on_saved(self, outcome: Outcome) -> None:
+        if outcome.error is not None:
+            self.export_failed.emit(self.tr("Could not save: {reason}").format(reason=outcome.error))
+        else:
+            self.exported.emit(outcome.value)
+
+    # --- reactions --------------------------------------------------------------------------------------
+    @Slot(int)
+    def _on_window_chosen(self, index: int) -> None:
+        self._window_s = WINDOW_MINUTES[index] * 60.0
+        self._shown_key = None
+        self.refresh()
+
+    @Slot(int)
+    def _on_tab_changed(self, _index: int) -> None:
+        self._update_cursor_text()
+
+    @Slot(object)
+    def _on_range_changed_by_hand(self, _mask: object) -> None:
+        if self._following:
+            self.set_following(False)
+
+    def _update_limit_visibility(self, joint: int) -> None:
+        shown = self._limits is not None and self.joint_visible(joint)
+        for line in self._limit_lines[joint - 1]:
+            line.setVisible(shown)
+
+
+def _reading(value: float) -> str:
+    number = round(float(value), 1)
+    return str(int(number)) if number.is_integer() else f"{number:.1f}"
+
+
+def _save_image(image: QImage, path: Path) -> Path:
+    if not image.save(str(path), "PNG"):
+        raise OSError(f"{path} could not be written")
+    return path

@@ -1,0 +1,108 @@
+"""The numbers behind the pulse plot, without Qt: speeds from samples, gaps held, a time range, the CSV."""
+
+from __future__ import annotations
+
+import csv
+import io
+from datetime import datetime
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+
+JOINT_COUNT = 6
+MIN_GAP_S = 1.0  # the session stops polling after a second at rest: a longer gap is an arm standing still
+GAP_FACTOR = 3.0  # ... and so is any gap three times the usual interval between samples
+
+
+class PulseSource(Protocol):
+    """What the plot pulls from (app.device.position_history.PositionHistory)."""
+
+    def window(self, seconds: float) -> tuple[np.ndarray, np.ndarray]:
+        """The samples of the last `seconds`: times (N,) in seconds, pulses (N, 6), oldest first."""
+        ...
+
+
+def usual_interval(times: np.ndarray) -> float:
+    """The median interval between samples; 0 with fewer than two."""
+    if len(times) < 2:
+        return 0.0
+    return float(np.median(np.diff(times)))
+
+
+def hold_gaps(times: np.ndarray, pulses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The samples with a held copy of the previous row one usual interval before each sample that ends
+    a gap: no polls came because the arm stood still, so its position stayed put until the motion began,
+    rather than drifting along a straight line across the gap."""
+    if len(times) < 3:
+        return times, pulses
+    step = usual_interval(times)
+    dt = np.diff(times)
+    ends = np.nonzero(dt > max(MIN_GAP_S, GAP_FACTOR * step))[0] + 1  # the indices of the samples after
+    if len(ends) == 0:
+        return times, pulses
+    held_times = times[ends] - step
+    out_times = np.insert(times, ends, held_times)
+    out_pulses = np.insert(pulses, ends, pulses[ends - 1], axis=0)
+    return out_times, out_pulses
+
+
+def speeds(times: np.ndarray, pulses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Joint speeds in pulses/s between consecutive samples, placed at the later sample's time (rows
+    with no time between them are dropped: no speed can be told from them)."""
+    if len(times) < 2:
+        return np.empty(0), np.empty((0, pulses.shape[1] if pulses.ndim == 2 else JOINT_COUNT))
+    dt = np.diff(times)
+    keep = dt > 0
+    rates = np.diff(pulses.astype(np.float64), axis=0)[keep] / dt[keep, None]
+    return times[1:][keep], rates
+
+
+def in_range(times: np.ndarray, values: np.ndarray, low: float, high: float) -> tuple[np.ndarray, np.ndarray]:
+    """The samples with `low <= time <= high` (times sorted)."""
+    start = int(np.searchsorted(times, low, side="left"))
+    stop = int(np.searchsorted(times, high, side="right"))
+    return times[start:stop], values[start:stop]
+
+
+def nearest(times: np.ndarray, x: float) -> int | None:
+    """The index of the sample nearest to `x` (times sorted); None without samples."""
+    if len(times) == 0:
+        return None
+    i = int(np.searchsorted(times, x))
+    if i <= 0:
+        return 0
+    if i >= len(times):
+        return len(times) - 1
+    return i - 1 if x - times[i - 1] <= times[i] - x else i
+
+
+def wall_time_text(wall: float, with_date: bool = False) -> str:
+    """A wall-clock time (seconds since the epoch) in local time, to the millisecond."""
+    moment = datetime.fromtimestamp(wall).astimezone()
+    text = moment.isoformat(timespec="milliseconds") if with_date else moment.strftime("%H:%M:%S.%f")[:-3]
+    return text
+
+
+def csv_text(times: np.ndarray, pulses: np.ndarray, wall_offset: float) -> str:
+    """`time,J1,…,J6`: the local time of each sample (ISO 8601, ms) and its pulses."""
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(["time", *(f"J{j}" for j in range(1, pulses.shape[1] + 1))])
+    for t, row in zip(times, pulses, strict=True):
+        writer.writerow([wall_time_text(float(t) + wall_offset, with_date=True), *(_number(v) for v in row)])
+    return out.getvalue()
+
+
+def write_csv(path: Path, times: np.ndarray, pulses: np.ndarray, wall_offset: float) -> Path:
+    """Writes the samples to `path` (UTF-8, LF) in one step; returns the path."""
+    text = csv_text(times, pulses, wall_offset)
+    partial = path.with_name(path.name + ".partial")
+    partial.write_text(text, encoding="utf-8", newline="")
+    partial.replace(path)
+    return path
+
+
+def _number(value: float) -> str:
+    number = float(value)
+    return str(int(number)) if number.is_integer() else f"{number:g}"
