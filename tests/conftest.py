@@ -15,3 +15,11 @@ for var in ("XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_STATE_HOME", "XDG_CACHE_HOM
     os.environ[var] = os.path.join(_home, var.lower())
 os.environ.setdefault("XDG_RUNTIME_DIR", os.path.join(_home, "runtime"))
 os.makedirs(os.environ["XDG_RUNTIME_DIR"], mode=0o700, exist_ok=True)
+
+
+def pytest_configure(config) -> None:
+    # Before the QApplication exists: the GL views of successive tests share pyqtgraph's compiled shaders,
+    # which needs shared contexts (as `create_application` sets for the window).
+    from PySide6.QtCore import QCoreApplication, Qt
+
+    QCoreApplication.setAttribute(Qt.ApplicationAttribute.AA_ShareOpenGLContexts)

@@ -1,0 +1,470 @@
+"""The 3D arm view: the arm the kinematics describe, following the live joints, a ghost at a target, joints
+near their limits tinted, the path preview with clickable targets, camera presets; a label where OpenGL is
+missing."""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Iterable, Sequence
+from enum import Enum
+
+import numpy as np
+import pyqtgraph.opengl as gl
+from PySide6.QtCore import QPointF, Qt, QTimer, Signal, Slot
+from PySide6.QtGui import QColor, QMouseEvent, QOffscreenSurface, QOpenGLContext, QVector3D
+from PySide6.QtWidgets import QHBoxLayout, QLabel, QSizePolicy, QToolButton, QVBoxLayout, QWidget
+
+from app.robot.kinematics.base import Kinematics
+from app.robot.kinematics.geometry import ArmGeometry
+from app.robot.params.model import JOINTS, RobotParameters
+from app.widgets import arm_colours as colours
+from app.widgets.arm_figure import ArmFigure
+from app.widgets.arm_meshes import arm_shape, triad_lines
+from app.widgets.arm_path import LineStyle, PathGeometry, PathSegment, path_geometry
+
+FRAME_INTERVAL_MS = 33  # the follower's timer: ~30 Hz, as the tech notes advise for software rendering
+PICK_RADIUS_PX = 8.0
+CLICK_SLOP_PX = 4.0  # a press that moves further than this is a drag (orbit, pan), not a click
+_MAX_GLIDE_S = 0.25  # a new position is reached within this, or within the time since the previous one
+_MIN_GLIDE_S = 0.03
+_FOV_DEG = 45.0
+_PATH_WIDTHS = {LineStyle.DASHED: 1.0, LineStyle.SOLID: 2.0, LineStyle.ARC: 2.0, LineStyle.UNREACHABLE: 2.0}
+_PATH_COLOURS = {
+    LineStyle.DASHED: colours.PATH_DASHED,
+    LineStyle.SOLID: colours.PATH_SOLID,
+    LineStyle.ARC: colours.PATH_ARC,
+    LineStyle.UNREACHABLE: colours.PATH_UNREACHABLE,
+}
+
+
+class CameraPreset(Enum):
+    """Camera azimuth and elevation (°): front looks at the arm from +X, side from −Y, top from +Z."""
+
+    FRONT = (0.0, 0.0)
+    SIDE = (-90.0, 0.0)
+    TOP = (-90.0, 90.0)
+    ISO = (-55.0, 25.0)
+
+
+def opengl_problem() -> str | None:
+    """Why this display cannot run the view (no context, or older than OpenGL 2.1), None where it can.
+    Untranslated: it names OpenGL facts."""
+    context = QOpenGLContext()
+    if not context.create():
+        return "context could not be created"
+    surface = QOffscreenSurface()
+    surface.setFormat(context.format())
+    surface.create()
+    try:
+        if not context.makeCurrent(surface):
+            return "context could not be made current"
+        fmt = context.format()
+        if not context.isOpenGLES() and (fmt.majorVersion(), fmt.minorVersion()) < (2, 1):
+            return f"{fmt.majorVersion()}.{fmt.minorVersion()} is older than 2.1"
+        return None
+    finally:
+        context.doneCurrent()
+        surface.destroy()
+
+
+class GLArmScene(gl.GLViewWidget):
+    """pyqtgraph's view, telling a click from a drag and reporting a failed initialisation."""
+
+    clicked = Signal(QPointF)
+    failed = Signal(str)
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self._press: QPointF | None = None
+        self.failure: str | None = None
+
+    def initializeGL(self) -> None:
+        try:
+            super().initializeGL()
+        except Exception as exc:  # an old driver: pyqtgraph raises for OpenGL < 2.1
+            self.failure = str(exc)
+            self.failed.emit(self.failure)
+
+    def paintGL(self) -> None:
+        if self.failure is None:
+            super().paintGL()
+
+    def mousePressEvent(self, ev: QMouseEvent) -> None:
+        self._press = ev.position() if ev.button() == Qt.MouseButton.LeftButton else None
+        super().mousePressEvent(ev)
+
+    def mouseReleaseEvent(self, ev: QMouseEvent) -> None:
+        press, self._press = self._press, None
+        if press is not None and ev.button() == Qt.MouseButton.LeftButton:
+            moved = ev.position() - press
+            if math.hypot(moved.x(), moved.y()) <= CLICK_SLOP_PX:
+                self.clicked.emit(ev.position())
+        super().mouseReleaseEvent(ev)
+
+
+def create_gl_view(parent: QWidget) -> GLArmScene:
+    """The GL widget (tests replace this to stand for a machine where it cannot be made)."""
+    return GLArmScene(parent)
+
+
+class ArmView(QWidget):
+    """`set_kinematics(kin, params)` builds the arm; `set_joints(degrees)` moves it (gliding there on a ~30 Hz
+    timer); `set_ghost(degrees | None)`; `set_path(segments)` (see `PathSegment`); `set_camera(preset)` and
+    `fit()`. `point_clicked(line)` when a path target is clicked. Without OpenGL the view is a label that
+    says why (`gl_available` False) and every method still accepts its calls."""
+
+    point_clicked = Signal(int)
+
+    def __init__(self, parent: QWidget | None = None, frame_interval_ms: int = FRAME_INTERVAL_MS) -> None:
+        super().__init__(parent)
+        self.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Expanding)
+        self._layout = QVBoxLayout(self)
+        self._layout.setContentsMargins(0, 0, 0, 0)
+        self._kin: Kinematics | None = None
+        self._params: RobotParameters | None = None
+        self._target: tuple[float, ...] = (0.0,) * JOINTS
+        self._displayed = np.zeros(JOINTS)
+        self._glide_from = np.zeros(JOINTS)
+        self._glide_start = 0.0
+        self._glide_seconds = _MIN_GLIDE_S
+        self._last_set = 0.0
+        self._ghost_joints: tuple[float, ...] | None = None
+        self._path = PathGeometry()
+        self._arm: ArmFigure | None = None
+        self._ghost: ArmFigure | None = None
+        self._path_lines: dict[LineStyle, gl.GLLinePlotItem] = {}
+        self._targets: gl.GLScatterPlotItem | None = None
+        self._timer = QTimer(self)
+        self._timer.setInterval(frame_interval_ms)
+        self._timer.timeout.connect(self._glide)
+        self._label: QLabel | None = None
+        self._gl: GLArmScene | None = None
+        problem = opengl_problem()
+        if problem is None:
+            try:
+                self._gl = create_gl_view(self)
+            except Exception as exc:  # a driver that fails only when the widget is made
+                problem = str(exc) or type(exc).__name__
+        if self._gl is None:
+            self._show_unavailable(problem or "")
+        else:
+            self._setup_scene(self._gl)
+
+    # --- what the window and the tests read ---------------------------------------------------------
+    @property
+    def gl_available(self) -> bool:
+        return self._gl is not None
+
+    @property
+    def gl_widget(self) -> GLArmScene | None:
+        return self._gl
+
+    @property
+    def unavailable_text(self) -> str:
+        return self._label.text() if self._label is not None else ""
+
+    @property
+    def displayed_joints(self) -> tuple[float, ...]:
+        """The joints (°) drawn now: on the way to the last `set_joints` while gliding."""
+        return tuple(float(v) for v in self._displayed)
+
+    @property
+    def gliding(self) -> bool:
+        return self._timer.isActive()
+
+    def joint_colour(self, joint: int) -> QColor:
+        """The housing colour of joint 1…6 at the last `set_joints`: amber within 5 % of the span from a soft
+        limit, red at or past it."""
+        return QColor.fromRgbF(*colours.JOINT_COLOURS[self._limit_state(joint - 1)])
+
+    def project(self, point: Sequence[float]) -> QPointF | None:
+        """Where a point (mm, base frame) appears in the GL widget (logical px); None behind the camera or
+        without OpenGL."""
+        if self._gl is None:
+            return None
+        projected = self._project(np.asarray([point], dtype=float))
+        if projected is None or not np.isfinite(projected[0]).all():
+            return None
+        return QPointF(float(projected[0, 0]), float(projected[0, 1]))
+
+    def frames(self, joints: Sequence[float] | None = None) -> list[np.ndarray]:
+        """Base, J1…J6 and TCP frames at `joints` (default: as drawn now); empty without kinematics."""
+        if self._kin is None:
+            return []
+        return self._kin.frames(self.displayed_joints if joints is None else joints)
+
+    # --- what the window calls -----------------------------------------------------------------------
+    def set_kinematics(self, kin: Kinematics, params: RobotParameters) -> None:
+        """Build the arm anew for these parameters (they changed, or the first time)."""
+        first = self._kin is None
+        self._kin, self._params = kin, params
+        if first:
+            self._target = tuple(float(v) for v in params.power_on_angles)
+            self._displayed = np.array(self._target)
+        if self._gl is None:
+            return
+        for figure in (self._arm, self._ghost):
+            if figure is not None:
+                figure.remove()
+        reach = ArmGeometry.from_dh(params.dh).reach
+        shape = arm_shape(kin.frames((0.0,) * JOINTS), reach)
+        self._arm = ArmFigure(self._gl, shape)
+        self._ghost = ArmFigure(self._gl, shape, ghost=True)
+        self._grid.setSize(4 * reach, 4 * reach)
+        spacing = _round_spacing(reach / 5)
+        self._grid.setSpacing(spacing, spacing)
+        points, rgba = triad_lines(0.3 * reach)
+        self._base_triad.setData(pos=points, color=rgba)
+        self._place_arm()
+        self._place_ghost()
+        self._tint_joints()
+        if first:
+            self.set_camera(CameraPreset.ISO)
+
+    def set_joints(self, degrees: Sequence[float], animate: bool = True) -> None:
+        """The live position (°, J1…J6). With `animate` the arm glides there; otherwise it jumps."""
+        target = tuple(float(v) for v in degrees)
+        if len(target) != JOINTS:
+            raise ValueError(f"{JOINTS} joint angles, not {len(target)}")
+        now = time.monotonic()
+        self._target = target
+        if animate and self._gl is not None and self._kin is not None:
+            self._glide_from = self._displayed.copy()
+            self._glide_start = now
+            since = now - self._last_set if self._last_set else _MAX_GLIDE_S
+            self._glide_seconds = min(max(since, _MIN_GLIDE_S), _MAX_GLIDE_S)
+            if not self._timer.isActive():
+                self._timer.start()
+        else:
+            self._timer.stop()
+            self._displayed = np.array(target)
+            self._place_arm()
+        self._last_set = now
+        self._tint_joints()
+
+    def set_ghost(self, degrees: Sequence[float] | None) -> None:
+        """A translucent arm at these joints (°), or none."""
+        self._ghost_joints = None if degrees is None else tuple(float(v) for v in degrees)
+        self._place_ghost()
+
+    @property
+    def ghost_joints(self) -> tuple[float, ...] | None:
+        return self._ghost_joints
+
+    def set_path(self, segments: Iterable[PathSegment | tuple]) -> None:
+        """The path preview: each move as (kind, N×3 points in mm, program line, reachable); [] clears it."""
+        self._path = path_geometry(segments)
+        if self._gl is None:
+            return
+        for style, item in self._path_lines.items():
+            pieces = self._path.pieces.get(style)
+            if pieces is None or not len(pieces):
+                item.setVisible(False)
+            else:
+                item.setData(pos=pieces.astype(np.float32))
+                item.setVisible(True)
+        if self._targets is not None:
+            if len(self._path.targets):
+                rgba = np.array(
+                    [colours.TARGET if ok else colours.PATH_UNREACHABLE for ok in self._path.reachable],
+                    dtype=np.float32,
+                )
+                self._targets.setData(pos=self._path.targets.astype(np.float32), color=rgba)
+                self._targets.setVisible(True)
+            else:
+                self._targets.setVisible(False)
+
+    @property
+    def path_targets(self) -> tuple[np.ndarray, tuple[int, ...]]:
+        """The path's target points (n×3 mm) and their program lines."""
+        return self._path.targets, self._path.lines
+
+    def set_camera(self, preset: CameraPreset) -> None:
+        if self._gl is None:
+            return
+        azimuth, elevation = preset.value
+        self._gl.setCameraPosition(azimuth=azimuth, elevation=elevation)
+        self.fit()
+
+    def fit(self) -> None:
+        """Centre the arm (and the path, where there is one) and bring it all into view."""
+        if self._gl is None:
+            return
+        parts = [np.array([f[:3, 3] for f in self.frames()]).reshape(-1, 3)]
+        if self._ghost_joints is not None and self._kin is not None:
+            parts.append(np.array([f[:3, 3] for f in self._kin.frames(self._ghost_joints)]))
+        parts.append(self._path.all_points)
+        points = np.concatenate([p for p in parts if len(p)] or [np.zeros((1, 3))])
+        low, high = points.min(axis=0), points.max(axis=0)
+        centre = (low + high) / 2
+        reach = ArmGeometry.from_dh(self._params.dh).reach if self._params is not None else 500.0
+        radius = float(np.linalg.norm(high - low)) / 2 + 0.15 * reach
+        width, height = max(self._gl.width(), 1), max(self._gl.height(), 1)
+        half_h = math.radians(_FOV_DEG) / 2
+        half_v = math.atan(math.tan(half_h) * height / width)
+        distance = radius / math.sin(min(half_h, half_v)) * 1.05
+        self._gl.setCameraPosition(pos=QVector3D(*centre.tolist()), distance=distance)
+
+    # --- inside ----------------------------------------------------------------------------------------
+    def _setup_scene(self, view: GLArmScene) -> None:
+        view.setBackgroundColor(QColor.fromRgbF(*colours.BACKGROUND))
+        view.opts["fov"] = _FOV_DEG
+        view.setMinimumSize(160, 120)
+        self._layout.addWidget(view)
+        view.clicked.connect(self._on_click)
+        view.failed.connect(self._on_failed)
+        self._grid = gl.GLGridItem(color=QColor.fromRgbF(*colours.GRID))
+        view.addItem(self._grid)
+        points, rgba = triad_lines(100.0)
+        self._base_triad = gl.GLLinePlotItem(pos=points, color=rgba, width=2.0, mode="lines")
+        view.addItem(self._base_triad)
+        for style in LineStyle:
+            item = gl.GLLinePlotItem(
+                pos=np.zeros((2, 3), dtype=np.float32), color=_PATH_COLOURS[style], width=_PATH_WIDTHS[style],
+                mode="lines",
+            )  # fmt: skip
+            item.setVisible(False)
+            view.addItem(item)
+            self._path_lines[style] = item
+        self._targets = gl.GLScatterPlotItem(pos=np.zeros((1, 3), dtype=np.float32), size=9.0, pxMode=True)
+        self._targets.setGLOptions("translucent")
+        self._targets.setDepthValue(20)  # over the arm's ghost
+        self._targets.setVisible(False)
+        view.addItem(self._targets)
+        self._toolbar = self._camera_toolbar(view)
+
+    def _camera_toolbar(self, view: GLArmScene) -> QWidget:
+        bar = QWidget(view)
+        row = QHBoxLayout(bar)
+        row.setContentsMargins(4, 4, 4, 4)
+        row.setSpacing(2)
+        presets = (
+            (CameraPreset.FRONT, self.tr("Front"), self.tr("View the arm from the front (+X)")),
+            (CameraPreset.SIDE, self.tr("Side"), self.tr("View the arm from its side (−Y)")),
+            (CameraPreset.TOP, self.tr("Top"), self.tr("View the arm from above")),
+            (CameraPreset.ISO, self.tr("Iso"), self.tr("View the arm from the front, side and above")),
+        )
+        self.camera_buttons: dict[CameraPreset | None, QToolButton] = {}
+        for preset, text, tip in presets:
+            button = QToolButton(bar)
+            button.setText(text)
+            button.setToolTip(tip)
+            button.clicked.connect(lambda _=False, p=preset: self.set_camera(p))
+            row.addWidget(button)
+            self.camera_buttons[preset] = button
+        fit = QToolButton(bar)
+        fit.setText(self.tr("Fit"))
+        fit.setToolTip(self.tr("Bring the arm and the path into view"))
+        fit.clicked.connect(self.fit)
+        row.addWidget(fit)
+        self.camera_buttons[None] = fit
+        bar.adjustSize()
+        bar.move(6, 6)
+        return bar
+
+    def _show_unavailable(self, problem: str) -> None:
+        text = self.tr(
+            "3D view unavailable: OpenGL {problem} (try the software renderer: set QT_OPENGL=software)"
+        )
+        label = QLabel(text.format(problem=problem), self)
+        label.setWordWrap(True)
+        label.setAlignment(Qt.AlignmentFlag.AlignCenter)
+        label.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Expanding)
+        label.setMinimumSize(160, 60)
+        self._layout.addWidget(label)
+        self._label = label
+
+    @Slot(str)
+    def _on_failed(self, problem: str) -> None:
+        # Not from inside the GL widget's own initialisation: it goes once that call has returned.
+        QTimer.singleShot(0, self, lambda: self._drop_gl(problem))
+
+    def _drop_gl(self, problem: str) -> None:
+        view, self._gl = self._gl, None
+        if view is None:
+            return
+        self._timer.stop()
+        self._arm = self._ghost = self._targets = None
+        self._path_lines = {}
+        self._layout.removeWidget(view)
+        view.hide()
+        view.deleteLater()
+        self._show_unavailable(problem)
+
+    @Slot()
+    def _glide(self) -> None:
+        share = (time.monotonic() - self._glide_start) / self._glide_seconds
+        target = np.array(self._target)
+        if share >= 1.0:
+            self._displayed = target
+            self._timer.stop()
+        else:
+            self._displayed = self._glide_from + (target - self._glide_from) * share
+        self._place_arm()
+
+    def _place_arm(self) -> None:
+        if self._arm is not None and self._kin is not None:
+            self._arm.place(self._kin.frames(self.displayed_joints))
+
+    def _place_ghost(self) -> None:
+        if self._ghost is None or self._kin is None:
+            return
+        if self._ghost_joints is None:
+            self._ghost.set_visible(False)
+            return
+        self._ghost.place(self._kin.frames(self._ghost_joints))
+        self._ghost.set_visible(True)
+
+    def _limit_state(self, index: int) -> colours.LimitState:
+        if self._params is None:
+            return colours.LimitState.FREE
+        return colours.limit_state(self._target[index], self._params.limits[index])
+
+    def _tint_joints(self) -> None:
+        if self._arm is None:
+            return
+        for index in range(JOINTS):
+            self._arm.set_joint_colour(index, colours.JOINT_COLOURS[self._limit_state(index)])
+
+    def _project(self, points: np.ndarray) -> np.ndarray | None:
+        """Points (n×3 mm) to widget pixels (n×2); NaN for points behind the camera."""
+        view = self._gl
+        if view is None:
+            return None
+        width, height = max(view.width(), 1), max(view.height(), 1)
+        viewport = (0, 0, width, height)
+        mvp = view.projectionMatrix(viewport, viewport) * view.viewMatrix()
+        m = np.array(mvp.data(), dtype=float).reshape(4, 4).T  # data() is column-major
+        homogeneous = np.hstack([points, np.ones((len(points), 1))]) @ m.T
+        w = homogeneous[:, 3:4]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ndc = np.where(w > 0, homogeneous[:, :3] / w, np.nan)
+        x = (ndc[:, 0] + 1) / 2 * width
+        y = (1 - ndc[:, 1]) / 2 * height
+        return np.stack([x, y], axis=1)
+
+    @Slot(QPointF)
+    def _on_click(self, position: QPointF) -> None:
+        targets, lines = self._path.targets, self._path.lines
+        if not len(targets):
+            return
+        projected = self._project(targets)
+        if projected is None:
+            return
+        distances = np.hypot(projected[:, 0] - position.x(), projected[:, 1] - position.y())
+        distances = np.where(np.isfinite(distances), distances, np.inf)
+        nearest = int(np.argmin(distances))
+        if distances[nearest] <= PICK_RADIUS_PX:
+            self.point_clicked.emit(lines[nearest])
+
+
+def _round_spacing(value: float) -> float:
+    """A grid spacing of 1, 2 or 5 times a power of ten near `value` (mm)."""
+    if value <= 0:
+        return 10.0
+    power = 10 ** math.floor(math.log10(value))
+    for step in (1, 2, 5, 10):
+        if value <= step * power * 1.5:
+            return float(step * power)
+    return float(10 * power)
