@@ -20,16 +20,17 @@ class PositionPolling:
     """Fed the motion commands sent, the readings and the modes seen; thread-safe.
 
     Debug mode: polls while asked to (`requested`) and from any motion command until the positions have
-    stood still for `STILL_S`. Run and homing mode: polls throughout, unless `DEAF_ROUNDS` rounds went
-    unanswered there (teach and echo output are then all there is). Staleness: from the first moment the
-    arm may have moved after the newest reading (a motion command, a program mode entered, or the reading
-    itself in a program mode, where the arm runs on), once no reading has followed for `STALE_AFTER_S`."""
+    stood still for `STILL_S`. Run and homing mode, where `poll_programs`: polls throughout, unless
+    `DEAF_ROUNDS` rounds went unanswered there (teach and echo output are otherwise all there is).
+    Staleness: from the first moment the arm may have moved after the newest reading (a motion command, a
+    program mode entered, or the reading itself in a program mode, where the arm runs on), once no reading
+    has followed for `STALE_AFTER_S`."""
 
     def __init__(
         self,
         clock: Callable[[], float] = time.monotonic,
         wall: Callable[[], float] = time.time,
-        poll_programs: bool = True,
+        poll_programs: bool = False,
     ) -> None:
         self._clock = clock
         self._wall = wall

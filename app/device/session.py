@@ -65,7 +65,10 @@ _CONTROL_BYTES = frozenset(b.value for b in ControlByte if b is not ControlByte.
 class SessionOptions:
     poll_hz: float = conventions.POLL_HZ_DEFAULT
     position_hz: float = 10.0  # `P=J#` rounds per second while positions are polled (position_polling.py)
-    poll_positions_in_programs: bool = True  # also in run and homing mode, until found unanswered there
+    # `P=J#` also in run and homing mode (until found unanswered there). Off by default: that the controller
+    # answers them while a program runs is a convention of protocol.md not yet checked on hardware, and the
+    # lines would land in the program's serial input; teach and echo output (RCM=1) are read in any case.
+    poll_positions_in_programs: bool = False
     encoding: str = conventions.WIRE_ENCODING_DEFAULT
 
 

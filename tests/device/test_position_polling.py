@@ -7,12 +7,14 @@ from collections.abc import Iterator
 
 import numpy as np
 import pytest
-from session_harness import SimSession, connected_session, wait_until
+from session_harness import Recorded, SimSession, connected_session, wait_until
 
 from app.device import protocol
 from app.device.link import Origin
 from app.device.messages import ControlByte, Mode
 from app.device.position_polling import STILL_S, PositionPolling
+from app.device.session import Session, SessionOptions
+from app.robot.params.document import vendor_parameters
 
 POSITION_QUERY = b"P=J1\r\n"
 
@@ -119,13 +121,21 @@ def test_the_request_keeps_polling_at_rest(sim) -> None:
     assert wait_until(lambda: not session.polling_positions)
 
 
-def test_run_mode_is_polled_where_the_controller_answers(sim) -> None:
-    session = sim.session
-    session.set_mode(Mode.RUN).result(5)
-    mark = len(sim.events.traffic_out())
-    assert wait_until(lambda: POSITION_QUERY in _sent_since(sim, mark))
-    assert wait_until(lambda: len(session.history) > 0)
-    assert session.positions.complete
+def test_run_mode_is_polled_only_where_the_setting_says_the_controller_answers(sim, tmp_path) -> None:
+    sim.session.set_mode(Mode.RUN).result(5)
+    assert _no_position_polls_over_mode_polls(sim)  # the default: not into a running program
+    events = Recorded()
+    options = SessionOptions(poll_hz=20.0, poll_positions_in_programs=True)
+    session = Session(events, options, parameters=vendor_parameters())
+    try:
+        session.connect(f"sim://?state={tmp_path}/answering&clock=manual").result(5)
+        assert wait_until(lambda: session.mode is Mode.IDLE)
+        session.set_mode(Mode.RUN).result(5)
+        assert wait_until(lambda: POSITION_QUERY in events.sent())
+        assert wait_until(lambda: len(session.history) > 0)
+        assert session.positions.complete and session.positions.stale_since is None
+    finally:
+        session.close()
 
 
 def test_idle_mode_is_not_polled(sim) -> None:
@@ -172,7 +182,7 @@ def test_stale_since_the_arm_may_have_moved_without_a_reading() -> None:
 
 def test_a_program_mode_that_never_answers_is_no_longer_polled() -> None:
     clocks = _Clocks()
-    polling = PositionPolling(clocks.mono, clocks.wall)
+    polling = PositionPolling(clocks.mono, clocks.wall, poll_programs=True)
     polling.mode_seen(Mode.RUN)
     for _ in range(5):
         assert polling.should_poll(Mode.RUN)
