@@ -1,7 +1,7 @@
 """Take the README's screenshots: the real window, connected to the simulated controller and jogged to a
 pose, rendered on the display Qt is given (run under `xvfb-run -a -s "-screen 0 1366x768x24"`; `laptop`
-as the argument takes the 1366x768 one alone). Writes docs/screenshots/*.png. The Chinese one needs a CJK
-font (Debian: fonts-wqy-microhei).
+as the argument takes the 1366x768 one alone, `monitor` the 3D view with a path and the plots). Writes
+docs/screenshots/*.png. The Chinese one needs a CJK font (Debian: fonts-wqy-microhei).
 """
 
 from __future__ import annotations
@@ -184,6 +184,51 @@ def shoot_parameters(name: str, dialog_name: str) -> None:
         context.session.close()
 
 
+MONITOR_PROGRAM = """G00 J1=0 J2=0 J3=-90 J4=0 J5=-90 J6=0
+G20 X=300 Y=100 Z=400 A=0 B=180 C=0 D=0
+G21 X=200 Y=0 Z=200 A=-180 B=150 C=0 D=0
+G22 X=300 Y=100 Z=200 A=-180 B=150 C=90 D=0
+G23 X=400 Y=0 Z=200 A=-180 B=150 C=300 D=0
+G06 DEGREE=300
+G21 X=250 Y=-400 Z=700 A=-180 B=150 C=0 D=0
+G00 J1=30 J2=-20 J3=-60 J4=15 J5=-80 J6=45
+"""
+
+
+def shoot_monitor(name: str) -> None:
+    """The Monitor layout at 1366x768 (run under `-screen 0 1366x768x24`): the arm jogged to a pose and
+    back part of the way (a ramp in the plots), a program's path preview in the 3D view (joint moves dashed,
+    lines solid, the arc in its colour, an unreachable line red and in Problems), the ghost at the line under
+    the cursor."""
+    from app.ui.layouts import Layout
+
+    app = create_application(sys.argv)
+    with tempfile.TemporaryDirectory() as home:
+        settings = Settings(QSettings(str(Path(home) / "settings.ini"), QSettings.Format.IniFormat))
+        context = build_context(settings)
+        window = build_window(context, None, Path(home) / "autosave")
+        window.move(0, 0)
+        window.resize(1366, 697)
+        window.show()
+        window.layouts.switch_to(Layout.MONITOR)
+        editor = window.documents.current_editor()
+        editor.set_text(MONITOR_PROGRAM)
+        window.connection.connect_port(PortInfo(f"sim://?state={home}", "Simulated controller"), "gbk")
+        settle(app, 1.0)
+        context.session.set_mode(Mode.DEBUG).result(10)
+        context.session.move_joints(POSE)
+        settle(app, 6.0)
+        context.session.move_joints({1: -10.0, 2: 0.0, 3: -80.0})
+        settle(app, 4.0)
+        editor.view.go_to_line(2)  # the ghost at G20's target
+        window.monitor.plot.set_window_minutes(1)
+        window.monitor.arm_view.fit()
+        settle(app, 1.5)
+        grab_window(app, window, name)
+        close(window)
+        context.session.close()
+
+
 def grab_window(app: QApplication, window, name: str) -> None:
     frame = window.frameGeometry()
     shot = app.primaryScreen().grabWindow(0, frame.x(), frame.y(), frame.width(), frame.height())
@@ -194,6 +239,9 @@ def grab_window(app: QApplication, window, name: str) -> None:
 if __name__ == "__main__":
     if sys.argv[1:] == ["parameters"]:
         shoot_parameters("parameters-1366x768.png", "commission-review.png")
+        sys.exit(0)
+    if sys.argv[1:] == ["monitor"]:
+        shoot_monitor("monitor-1366x768.png")
         sys.exit(0)
     if sys.argv[1:] == ["laptop"]:
         shoot_laptop("main-window-1366x768.png")

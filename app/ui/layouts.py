@@ -14,7 +14,7 @@ from app.ui import settings as keys
 from app.ui.settings import Settings
 
 # Bump when docks are added or renamed, or a default changes, so that an old saved state is not applied.
-LAYOUT_VERSION = 6
+LAYOUT_VERSION = 7
 
 # The window at its first start (no saved geometry), unless the screen's free area is smaller.
 FIRST_SIZE = QSize(1280, 800)
@@ -47,22 +47,23 @@ class Arrangement:
 # Sized for a 1366x768 laptop (about 626 px between the toolbar and the status bar): the left column takes
 # the full height (the window's corners), the console spans below the workspace and the right column, and no
 # column holds more than one panel's height; the others wait one tab click away, each in its scroll area.
+# Monitor shows the arm (the right column's height) and the plots (bottom, before the console) at once.
 DEFAULTS: dict[Layout, Arrangement] = {
     Layout.JOG_AND_TEACH: Arrangement((
         (Area.LeftDockWidgetArea, ("jog_dock",), 500),
         (Area.RightDockWidgetArea,
-         ("position_dock", "speed_dock", "device_dock", "safety_dock", "slots_dock"), 430),
-        (Area.BottomDockWidgetArea, ("console_dock", "problems_dock"), 190),
+         ("position_dock", "speed_dock", "device_dock", "safety_dock", "slots_dock", "arm_dock"), 430),
+        (Area.BottomDockWidgetArea, ("console_dock", "problems_dock", "plot_dock"), 190),
     )),
     Layout.PROGRAM: Arrangement((
         (Area.RightDockWidgetArea, ("device_dock", "slots_dock", "position_dock", "jog_dock", "speed_dock",
-                                    "safety_dock"), 420),
-        (Area.BottomDockWidgetArea, ("problems_dock", "console_dock"), 220),
+                                    "safety_dock", "arm_dock"), 420),
+        (Area.BottomDockWidgetArea, ("problems_dock", "console_dock", "plot_dock"), 220),
     )),
     Layout.MONITOR: Arrangement((
-        (Area.LeftDockWidgetArea, ("device_dock", "speed_dock", "jog_dock"), 330),
-        (Area.RightDockWidgetArea, ("position_dock", "safety_dock", "slots_dock"), 430),
-        (Area.BottomDockWidgetArea, ("console_dock", "problems_dock"), 260),
+        (Area.LeftDockWidgetArea, ("device_dock", "position_dock", "speed_dock", "jog_dock"), 330),
+        (Area.RightDockWidgetArea, ("arm_dock", "safety_dock", "slots_dock"), 430),
+        (Area.BottomDockWidgetArea, ("plot_dock", "console_dock", "problems_dock"), 260),
     )),
 }  # fmt: skip
 
@@ -96,7 +97,7 @@ class LayoutSwitcher(QObject):
         tips = {
             Layout.JOG_AND_TEACH: self.tr("Jog, the pose and teaching beside the program"),
             Layout.PROGRAM: self.tr("The program large, the device and the console beside it"),
-            Layout.MONITOR: self.tr("The pose, the device and a tall console, to watch a run"),
+            Layout.MONITOR: self.tr("The arm, its plots, the pose and the device, to watch a run"),
         }
         group = QActionGroup(self)
         group.setExclusive(True)

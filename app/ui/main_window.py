@@ -33,6 +33,7 @@ from app.ui.job_messages import JobMessages
 from app.ui.jog_panel import JogPanel
 from app.ui.layouts import LayoutSwitcher, first_size, scrolling
 from app.ui.menus import WindowMenus
+from app.ui.monitor_views import MonitorViews
 from app.ui.parameter_source_label import ParameterSourceLabel
 from app.ui.parameters.parameter_tabs import build_parameter_tabs
 from app.ui.position_panel import PositionPanel
@@ -132,6 +133,8 @@ class MainWindow(QMainWindow):
 
         # Parameter files as tabs beside the programs, with the controller's side (read, compare, commission).
         self.parameter_tabs = build_parameter_tabs(self)
+        # The 3D arm view (with the path preview of the program tab) and the joint plots, as docks.
+        self.monitor = MonitorViews(self)
         self.layouts = LayoutSwitcher(self, self.docks, context.settings)
         menus = WindowMenus(self)
         self.estop_action, self.read_parameters_action = menus.estop_action, menus.read_parameters_action

@@ -221,3 +221,37 @@ def test_a_parameter_tab_leaves_the_window_fitting_a_laptop(window: MainWindow) 
     assert _fully_shown(page.toolbar) and _fully_shown(page.status)
     assert page.form.verticalScrollBar().maximum() > 0  # the form scrolls rather than asking for height
     assert page.raw.isVisible() and page.form.isVisible()
+
+
+@pytest.mark.parametrize("client", [LAPTOP, FULL_HD_150])
+def test_the_monitor_layout_shows_the_arm_and_the_plots_on_a_laptop(window: MainWindow, client) -> None:
+    window.layouts.switch_to(Layout.MONITOR)
+    window.resize(*client)
+    _settle()
+    assert window.size().toTuple() == client
+    monitor = window.monitor
+    assert _fully_shown(monitor.arm_panel) and _fully_shown(monitor.arm_panel.position_state)
+    assert monitor.arm_view.width() >= 300 and monitor.arm_view.height() >= 150, monitor.arm_view.size()
+    assert _fully_shown(monitor.plot)
+    assert _fully_shown(window.documents.current_editor().view)
+    assert _fully_shown(window.statusBar())
+    assert _fully_shown(window.toolbar.widgetForAction(window.estop_action))
+
+
+def test_the_arm_and_the_plots_in_front_leave_every_layout_fitting_a_laptop(window: MainWindow) -> None:
+    for layout in Layout:
+        window.layouts.switch_to(layout)
+        window.docks["arm_dock"].raise_()
+        window.docks["plot_dock"].raise_()
+        _settle()
+        hint = window.minimumSizeHint()
+        assert hint.width() <= 1280 and hint.height() <= 680, (layout, hint)
+        window.resize(*LAPTOP)
+        _settle()
+        assert window.size().toTuple() == LAPTOP, layout
+        assert window.monitor.arm_panel.isVisible() and window.monitor.plot.isVisible(), layout
+
+
+def test_the_arm_and_the_plots_are_in_the_view_menu(window: MainWindow) -> None:
+    for name in ("arm_dock", "plot_dock"):
+        assert window.docks[name].toggleViewAction() in window.view_menu.actions()

@@ -1,0 +1,138 @@
+"""The 3D arm view and the joint plots as docks of the main window: built from the robot model (rebuilt when
+it changes), following the session's positions on their own timers, and the path preview of the program
+being edited; the main window only lays them out."""
+
+from __future__ import annotations
+
+import time
+from typing import TYPE_CHECKING
+
+from PySide6.QtCore import QObject, Qt, QTimer, Slot
+from PySide6.QtWidgets import QDockWidget, QVBoxLayout, QWidget
+
+from app.editor.path_preview import PathPreview
+from app.ui.context import StudioContext
+from app.ui.layouts import scrolling
+from app.widgets.arm_view import ArmView
+from app.widgets.elided_label import ElidedLabel
+from app.widgets.pulse_plot import PulsePlot, limits_in_pulses
+
+if TYPE_CHECKING:
+    from app.ui.main_window import MainWindow
+
+FOLLOW_MS = 33  # the arm view reads the latest position at ~30 Hz (it glides between readings itself)
+
+
+class ArmPanel(QWidget):
+    """The arm view with a line below it saying whether the position shown is live or since when stale."""
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.view = ArmView(self)
+        self.view.setObjectName("arm_view")
+        self.position_state = ElidedLabel(parent=self)
+        self.position_state.setObjectName("arm_position_state")
+        column = QVBoxLayout(self)
+        column.setContentsMargins(0, 0, 0, 0)
+        column.setSpacing(2)
+        column.addWidget(self.view, 1)
+        column.addWidget(self.position_state)
+
+
+class ArmFollower(QObject):
+    """Puts the session's newest joint positions on the arm view on a timer while `active` (no signal per
+    reading), and says under it whether they are live, stale (since when) or not read yet."""
+
+    def __init__(self, context: StudioContext, panel: ArmPanel, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self._context = context
+        self._panel = panel
+        self._shown: tuple[int | None, ...] | None = None
+        self._timer = QTimer(self)
+        self._timer.setInterval(FOLLOW_MS)
+        self._timer.timeout.connect(self.follow)
+        context.robot.changed.connect(self.rebuild)
+        self.rebuild()
+        self._timer.start()
+
+    @Slot(bool)
+    def set_active(self, active: bool) -> None:
+        """Follow only while the view can be seen (a dock behind another tab costs nothing)."""
+        if active:
+            self._timer.start()
+            self.follow()
+        else:
+            self._timer.stop()
+
+    @Slot()
+    def rebuild(self) -> None:
+        """The parameters changed: the arm is built anew and the position read again in their degrees."""
+        robot = self._context.robot
+        self._panel.view.set_kinematics(robot.kinematics, robot.parameters)
+        self._shown = None
+        self.follow()
+
+    @Slot()
+    def follow(self) -> None:
+        positions = self._context.session.positions
+        if positions.complete and positions.pulses != self._shown:
+            degrees = positions.degrees(self._context.robot.parameters)
+            joints = [float(d) for d in degrees if d is not None]
+            self._panel.view.set_joints(joints, animate=self._shown is not None)  # jumps to a first reading
+            self._shown = positions.pulses
+        self._show_state(positions.complete, positions.stale_since)
+
+    def _show_state(self, known: bool, stale_since: float | None) -> None:
+        if not known:
+            text = self.tr("Position: not read from the controller")
+        elif stale_since is not None:
+            when = time.strftime("%H:%M:%S", time.localtime(stale_since))
+            text = self.tr("Position stale since {time}: the arm may have moved since").format(time=when)
+        else:
+            text = self.tr("Position: live")
+        label = self._panel.position_state
+        if label.text() != text:
+            label.setText(text)
+            label.setStyleSheet("color: #b26a00;" if known and stale_since is not None else "")
+
+
+class MonitorViews(QObject):
+    """The Arm and Plots docks of `window` (in `window.docks` as `arm_dock` and `plot_dock`), the follower
+    of the live position, and the path preview of the current program tab."""
+
+    def __init__(self, window: MainWindow) -> None:
+        super().__init__(window)
+        self._window = window
+        context = window.context
+        self.arm_panel = ArmPanel(window)
+        self.arm_view = self.arm_panel.view
+        self.follower = ArmFollower(context, self.arm_panel, self)
+        self.plot = PulsePlot(context.session.history, window)
+        self.preview = PathPreview(self.arm_view, context.robot.parameters, self)
+        right, bottom = Qt.DockWidgetArea.RightDockWidgetArea, Qt.DockWidgetArea.BottomDockWidgetArea
+        self.arm_dock = self._add_dock(self.tr("Arm"), "arm_dock", self.arm_panel, right)
+        self.plot_dock = self._add_dock(self.tr("Plots"), "plot_dock", self.plot, bottom)
+        self.arm_dock.visibilityChanged.connect(self.follower.set_active)
+        self.arm_dock.visibilityChanged.connect(self.preview.set_active)
+        context.robot.changed.connect(self._share_parameters)
+        window.documents.current_changed.connect(self._follow_document)
+        self._share_parameters()
+        self._follow_document(None)
+
+    def _add_dock(self, title: str, name: str, widget: QWidget, area: Qt.DockWidgetArea) -> QDockWidget:
+        dock = QDockWidget(title, self._window)
+        dock.setObjectName(name)
+        dock.setWidget(scrolling(widget))  # as every dock: it scrolls rather than squeezing the window
+        self._window.addDockWidget(area, dock)
+        self._window.docks[name] = dock
+        return dock
+
+    @Slot()
+    def _share_parameters(self) -> None:
+        params = self._window.context.robot.parameters
+        self.plot.set_limits(limits_in_pulses(params))
+        self.preview.set_parameters(params)
+
+    @Slot(object)
+    def _follow_document(self, _document: object) -> None:
+        self.preview.set_editor(self._window.documents.current_editor())
