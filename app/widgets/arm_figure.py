@@ -57,10 +57,12 @@ def matrix(frame: np.ndarray) -> QMatrix4x4:
     return QMatrix4x4(*frame.ravel().tolist())
 
 
-def _mesh(triangles: np.ndarray, colour: colours.Rgba, ghost: bool) -> gl.GLMeshItem:
+def _mesh(triangles: np.ndarray, rgba: np.ndarray | None, ghost: bool) -> gl.GLMeshItem:
+    """A flat-shaded mesh: `rgba` per corner (n, 3, 4), or None for the ghost's one colour."""
     item = gl.GLMeshItem(
         vertexes=triangles,
-        color=colour,
+        vertexColors=rgba,
+        color=colours.GHOST,
         smooth=False,
         shader=headlight_shader(),
         glOptions="translucent" if ghost else "opaque",
@@ -70,58 +72,99 @@ def _mesh(triangles: np.ndarray, colour: colours.Rgba, ghost: bool) -> gl.GLMesh
     return item
 
 
-class ArmFigure:
-    """`frames` places it (the eight 4×4 frames of `Kinematics.frames`); `set_joint_colour` tints a joint's
-    housing. A ghost figure is translucent and has no axis lines or triad."""
+def _corners(count: int, colour: colours.Rgba) -> np.ndarray:
+    return np.broadcast_to(np.asarray(colour, dtype=np.float32), (count, 3, 4))
 
-    def __init__(self, view: gl.GLViewWidget, shape: ArmShape, ghost: bool = False) -> None:
+
+class ArmFigure:
+    """The live arm: one mesh per frame (the link hanging in it with the housing of the joint that turns it),
+    moved by its transform on every `place`; the joint axes and the TCP triad as one line item.
+    `set_joint_colour` tints a joint's housing."""
+
+    def __init__(self, view: gl.GLViewWidget, shape: ArmShape) -> None:
         self._view = view
-        self._ghost = ghost
-        self.items: list[gl.GLGraphicsItem.GLGraphicsItem] = []
-        link_colour = colours.GHOST if ghost else colours.LINK
-        self._links = []
-        for k, triangles in enumerate(shape.links):
-            colour = link_colour if (ghost or k > 0) else colours.PEDESTAL
-            self._links.append(_mesh(triangles, colour, ghost))
-        self._housings = []
-        for triangles in shape.housings:
-            colour = colours.GHOST if ghost else colours.JOINT_COLOURS[colours.LimitState.FREE]
-            self._housings.append(_mesh(triangles, colour, ghost))
-        self._axes = []
-        self._triad = None
-        if not ghost:
-            for ends in shape.axes:
-                self._axes.append(
-                    gl.GLLinePlotItem(pos=ends, color=colours.AXIS_LINE, width=1.0, mode="lines")
-                )
-            points, rgba = triad_lines(shape.triad)
-            self._triad = gl.GLLinePlotItem(pos=points, color=rgba, width=2.0, mode="lines")
-        self.items = [*self._links, *self._housings, *self._axes]
-        if self._triad is not None:
-            self.items.append(self._triad)
+        self._shape = shape
+        self._meshes: list[gl.GLMeshItem] = []
+        self._joint_colours: list[colours.Rgba] = [colours.JOINT_COLOURS[colours.LimitState.FREE]] * len(
+            shape.housings
+        )
+        for k in range(len(shape.links)):
+            triangles, rgba = self._piece(k)
+            self._meshes.append(_mesh(triangles, rgba, ghost=False))
+        axis_points = np.concatenate(shape.axes)
+        triad_points, triad_rgba = triad_lines(shape.triad)
+        self._line_points = (axis_points, triad_points)
+        rgba = np.concatenate(
+            [np.tile(np.asarray(colours.AXIS_LINE, np.float32), (len(axis_points), 1)), triad_rgba]
+        )
+        self._lines = gl.GLLinePlotItem(pos=np.zeros((len(rgba), 3)), color=rgba, width=1.5, mode="lines")
+        self.items: list[gl.GLGraphicsItem.GLGraphicsItem] = [*self._meshes, self._lines]
         for item in self.items:
             view.addItem(item)
 
+    def _piece(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        link = self._shape.links[k]
+        link_colour = colours.PEDESTAL if k == 0 else colours.LINK
+        if k == 0:
+            return link, _corners(len(link), link_colour)
+        housing = self._shape.housings[k - 1]
+        triangles = np.concatenate([link, housing])
+        rgba = np.concatenate(
+            [_corners(len(link), link_colour), _corners(len(housing), self._joint_colours[k - 1])]
+        )
+        return triangles, rgba
+
     def place(self, frames: Sequence[np.ndarray]) -> None:
-        """Base, J1…J6, TCP frames: link k and joint k's housing and axis ride on frame k."""
-        for k, item in enumerate(self._links):
+        """Base, J1…J6, TCP frames: the mesh of frame k rides on it."""
+        for k, item in enumerate(self._meshes):
             item.setTransform(matrix(frames[k]))
-        for j, item in enumerate(self._housings):
-            m = matrix(frames[j + 1])
-            item.setTransform(m)
-            if self._axes:
-                self._axes[j].setTransform(m)
-        if self._triad is not None:
-            self._triad.setTransform(matrix(frames[7]))
+        axis_points, triad_points = self._line_points
+        placed = [
+            _transformed(axis_points[2 * j : 2 * j + 2], frames[j + 1]) for j in range(len(axis_points) // 2)
+        ]
+        placed.append(_transformed(triad_points, frames[7]))
+        self._lines.setData(pos=np.concatenate(placed).astype(np.float32))
 
     def set_joint_colour(self, joint_index: int, colour: colours.Rgba) -> None:
-        self._housings[joint_index].setColor(colour)
-
-    def set_visible(self, visible: bool) -> None:
-        for item in self.items:
-            item.setVisible(visible)
+        if self._joint_colours[joint_index] == colour:
+            return
+        self._joint_colours[joint_index] = colour
+        triangles, rgba = self._piece(joint_index + 1)
+        self._meshes[joint_index + 1].setMeshData(vertexes=triangles, vertexColors=rgba)
 
     def remove(self) -> None:
         for item in self.items:
             self._view.removeItem(item)
         self.items = []
+
+
+class GhostFigure:
+    """The translucent arm at a target: one mesh in base coordinates, recomputed when the target changes
+    (rarely), so that it costs one item to draw."""
+
+    def __init__(self, view: gl.GLViewWidget, shape: ArmShape) -> None:
+        self._view = view
+        self._pieces = [*shape.links]
+        self._housings = shape.housings
+        self._mesh = _mesh(np.zeros((1, 3, 3), dtype=np.float32), None, ghost=True)
+        self._mesh.setVisible(False)
+        self.items = [self._mesh]
+        view.addItem(self._mesh)
+
+    def place(self, frames: Sequence[np.ndarray] | None) -> None:
+        if frames is None:
+            self._mesh.setVisible(False)
+            return
+        parts = [_transformed(link, frames[k]) for k, link in enumerate(self._pieces)]
+        parts += [_transformed(housing, frames[j + 1]) for j, housing in enumerate(self._housings)]
+        self._mesh.setMeshData(vertexes=np.concatenate(parts).astype(np.float32), color=colours.GHOST)
+        self._mesh.setVisible(True)
+
+    def remove(self) -> None:
+        self._view.removeItem(self._mesh)
+        self.items = []
+
+
+def _transformed(points: np.ndarray, frame: np.ndarray) -> np.ndarray:
+    """Points (…, 3) in a frame's coordinates to the base frame's."""
+    return points @ frame[:3, :3].T + frame[:3, 3]

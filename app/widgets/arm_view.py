@@ -19,7 +19,7 @@ from app.robot.kinematics.base import Kinematics
 from app.robot.kinematics.geometry import ArmGeometry
 from app.robot.params.model import JOINTS, RobotParameters
 from app.widgets import arm_colours as colours
-from app.widgets.arm_figure import ArmFigure
+from app.widgets.arm_figure import ArmFigure, GhostFigure
 from app.widgets.arm_meshes import arm_shape, triad_lines
 from app.widgets.arm_path import LineStyle, PathGeometry, PathSegment, path_geometry
 
@@ -132,7 +132,7 @@ class ArmView(QWidget):
         self._ghost_joints: tuple[float, ...] | None = None
         self._path = PathGeometry()
         self._arm: ArmFigure | None = None
-        self._ghost: ArmFigure | None = None
+        self._ghost: GhostFigure | None = None
         self._path_lines: dict[LineStyle, gl.GLLinePlotItem] = {}
         self._targets: gl.GLScatterPlotItem | None = None
         self._timer = QTimer(self)
@@ -210,7 +210,7 @@ class ArmView(QWidget):
         reach = ArmGeometry.from_dh(params.dh).reach
         shape = arm_shape(kin.frames((0.0,) * JOINTS), reach)
         self._arm = ArmFigure(self._gl, shape)
-        self._ghost = ArmFigure(self._gl, shape, ghost=True)
+        self._ghost = GhostFigure(self._gl, shape)
         self._grid.setSize(4 * reach, 4 * reach)
         spacing = _round_spacing(reach / 5)
         self._grid.setSpacing(spacing, spacing)
@@ -314,7 +314,9 @@ class ArmView(QWidget):
         self._layout.addWidget(view)
         view.clicked.connect(self._on_click)
         view.failed.connect(self._on_failed)
-        self._grid = gl.GLGridItem(color=QColor.fromRgbF(*colours.GRID))
+        self._grid = gl.GLGridItem(
+            color=QColor.fromRgbF(*colours.GRID), antialias=False
+        )  # smooth lines: slow in Mesa
         view.addItem(self._grid)
         points, rgba = triad_lines(100.0)
         self._base_triad = gl.GLLinePlotItem(pos=points, color=rgba, width=2.0, mode="lines")
@@ -410,11 +412,7 @@ class ArmView(QWidget):
     def _place_ghost(self) -> None:
         if self._ghost is None or self._kin is None:
             return
-        if self._ghost_joints is None:
-            self._ghost.set_visible(False)
-            return
-        self._ghost.place(self._kin.frames(self._ghost_joints))
-        self._ghost.set_visible(True)
+        self._ghost.place(None if self._ghost_joints is None else self._kin.frames(self._ghost_joints))
 
     def _limit_state(self, index: int) -> colours.LimitState:
         if self._params is None:

@@ -1,0 +1,115 @@
+"""Benchmarks of the 3D arm view at 800×600 on the display (Xvfb: Mesa's software OpenGL): frames per second
+with a new position every frame, and the share of one core while it follows an arm moving at 30 Hz."""
+
+from __future__ import annotations
+
+import math
+import time
+
+from harness import benchmark
+from PySide6.QtCore import QCoreApplication, QEventLoop, Qt, QTimer
+from PySide6.QtWidgets import QApplication
+
+from app.robot.kinematics import make_kinematics
+from app.robot.params.document import vendor_parameters
+from app.widgets.arm_view import ArmView, CameraPreset
+
+FPS_SECONDS = 3.0
+FOLLOW_SECONDS = 5.0
+FOLLOW_HZ = 30.0
+
+
+def _application() -> QApplication:
+    app = QApplication.instance()
+    if isinstance(app, QApplication):
+        return app
+    QCoreApplication.setAttribute(Qt.ApplicationAttribute.AA_ShareOpenGLContexts)
+    return QApplication([])
+
+
+def _joints(t: float) -> tuple[float, ...]:
+    """A pose that keeps every joint moving."""
+    return (
+        60 * math.sin(0.7 * t),
+        30 * math.sin(0.9 * t),
+        -90 + 40 * math.sin(1.1 * t),
+        90 * math.sin(0.5 * t),
+        -90 + 45 * math.sin(1.3 * t),
+        180 * math.sin(0.3 * t),
+    )
+
+
+def _view() -> ArmView:
+    app = _application()
+    params = vendor_parameters()
+    view = ArmView()
+    if not view.gl_available:
+        raise RuntimeError(f"no OpenGL here (run under xvfb-run): {view.unavailable_text}")
+    view.set_kinematics(make_kinematics(params), params)
+    view.resize(800, 600)
+    view.show()
+    deadline = time.monotonic() + 5
+    while not view.gl_widget.isValid() and time.monotonic() < deadline:
+        app.processEvents()
+    view.set_camera(CameraPreset.ISO)
+    view.set_ghost((30.0, 10.0, -80.0, 0.0, -90.0, 0.0))
+    for _ in range(10):
+        app.processEvents()
+    return view
+
+
+@benchmark("arm_view_fps", "frames/s", ">= 60")
+def arm_view_fps() -> float:
+    app = _application()
+    view = _view()
+    gl_widget = view.gl_widget
+    swapped = [0]
+
+    def count() -> None:
+        swapped[0] += 1
+
+    gl_widget.frameSwapped.connect(count)
+    frames = 0
+    start = time.perf_counter()
+    try:
+        while (elapsed := time.perf_counter() - start) < FPS_SECONDS:
+            view.set_joints(_joints(elapsed), animate=False)
+            seen = swapped[0]
+            while swapped[0] == seen:  # the frame of this position has been drawn and swapped
+                app.processEvents(QEventLoop.ProcessEventsFlag.AllEvents, 5)
+            frames += 1
+        return frames / (time.perf_counter() - start)
+    finally:
+        view.close()
+        view.deleteLater()
+        app.processEvents()
+
+
+@benchmark("arm_view_cpu_30hz", "% of one core", "< 50")
+def arm_view_cpu_30hz() -> float:
+    app = _application()
+    view = _view()
+    t0 = time.monotonic()
+
+    def feed() -> None:
+        view.set_joints(_joints(time.monotonic() - t0))
+
+    feeder = QTimer()
+    feeder.setTimerType(Qt.TimerType.PreciseTimer)
+    feeder.setInterval(round(1000 / FOLLOW_HZ))
+    feeder.timeout.connect(feed)
+    loop = QEventLoop()
+    try:
+        feeder.start()
+        QTimer.singleShot(500, loop.quit)  # settle
+        loop.exec()
+        cpu0, wall0 = time.process_time(), time.perf_counter()
+        QTimer.singleShot(round(FOLLOW_SECONDS * 1000), loop.quit)
+        loop.exec()
+        # Process CPU time: the GUI thread and Mesa's rendering threads alike.
+        return 100 * (time.process_time() - cpu0) / (time.perf_counter() - wall0)
+    finally:
+        feeder.stop()
+        view.close()
+        view.deleteLater()
+        app.processEvents()
