@@ -199,7 +199,7 @@ class ArmView(QWidget):
         """Build the arm anew for these parameters (they changed, or the first time)."""
         first = self._kin is None
         self._kin, self._params = kin, params
-        if first:
+        if first and not self._last_set:  # no position yet: the power-on pose
             self._target = tuple(float(v) for v in params.power_on_angles)
             self._displayed = np.array(self._target)
         if self._gl is None:

@@ -182,6 +182,26 @@ def test_each_camera_preset_fits_the_arm_and_the_path(view, preset):
 
 
 @pytest.mark.gui
+def test_the_toolbar_buttons_move_the_camera(view, qtbot):
+    qtbot.mouseClick(view.camera_buttons[CameraPreset.TOP], Qt.MouseButton.LeftButton)
+    assert view.gl_widget.opts["elevation"] == 90
+    qtbot.mouseClick(view.camera_buttons[CameraPreset.FRONT], Qt.MouseButton.LeftButton)
+    assert (view.gl_widget.opts["azimuth"], view.gl_widget.opts["elevation"]) == (0, 0)
+    base = view.project((0.0, 0.0, 0.0))
+    view.gl_widget.pan(50, 0, 0, relative="view")
+    qtbot.mouseClick(view.camera_buttons[None], Qt.MouseButton.LeftButton)  # Fit centres the arm again
+    assert view.project((0.0, 0.0, 0.0)) == base
+
+
+def test_a_position_given_before_the_kinematics_is_kept(qtbot):
+    widget = ArmView()
+    qtbot.addWidget(widget)
+    widget.set_joints((10.0, 20.0, -80.0, 0.0, -90.0, 5.0))
+    widget.set_kinematics(KIN, PARAMS)
+    assert widget.displayed_joints == (10.0, 20.0, -80.0, 0.0, -90.0, 5.0)
+
+
+@pytest.mark.gui
 def test_the_path_is_drawn(view):
     plain = render(view)
     view.set_path(_path())
