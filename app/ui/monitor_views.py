@@ -112,6 +112,10 @@ class MonitorViews(QObject):
         right, bottom = Qt.DockWidgetArea.RightDockWidgetArea, Qt.DockWidgetArea.BottomDockWidgetArea
         self.arm_dock = self._add_dock(self.tr("Arm"), "arm_dock", self.arm_panel, right)
         self.plot_dock = self._add_dock(self.tr("Plots"), "plot_dock", self.plot, bottom)
+        # Both work only while the Arm dock can be seen (a dry run holds the interpreter as it runs): the dock
+        # says so when the window is shown and whenever it comes in front or goes behind another tab.
+        self.follower.set_active(False)
+        self.preview.set_active(False)
         self.arm_dock.visibilityChanged.connect(self.follower.set_active)
         self.arm_dock.visibilityChanged.connect(self.preview.set_active)
         context.robot.changed.connect(self._share_parameters)

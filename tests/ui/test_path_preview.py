@@ -127,9 +127,7 @@ def test_an_unreachable_target_is_marked_and_listed_in_the_problems_panel(qtbot,
     missed = view.segments[1]
     assert np.allclose(missed.points[0], view.segments[0].points[-1])  # the arm stays where it was
     assert missed.points[-1][0] == pytest.approx(3000)
-    listed = {(problems.model.finding(row).code, problems.model.finding(row).line)
-              for row in range(problems.model.rowCount())}  # fmt: skip
-    assert {("P017", 2), ("P010", 3)} <= listed
+    assert {("P017", 2), ("P010", 3)} <= _listed(problems)
     assert [(f.code, f.line) for f in editor.findings].count(("P017", 2)) == 1  # the checker's, or ours: once
     p010 = next(f for f in editor.findings if f.code == "P010")
     assert "J2" in p010.message.en and "dry run" in p010.message.en
@@ -145,3 +143,31 @@ def test_an_edit_is_planned_again_after_the_pause(qtbot, editor, robot) -> None:
     qtbot.waitUntil(lambda: preview.current and not preview.pending, timeout=10_000)
     assert [s.line for s in view.segments] == [1, 2]
     assert np.allclose(view.segments[1].points[-1], _xyz(robot, vendor_parameters().power_on_angles))
+
+
+def test_in_the_window_the_arm_view_draws_the_targets_and_a_click_selects_the_line(qtbot, window) -> None:
+    window.docks["arm_dock"].raise_()  # the preview plans while the view can be seen
+    editor = window.documents.current_editor()
+    editor.set_text((DATA / "vendor_arc.txt").read_text(encoding="utf-8"))
+    preview = window.monitor.preview
+    qtbot.waitUntil(
+        lambda: preview.current and not preview.pending and bool(preview.plan.segments), timeout=10_000
+    )
+    targets, lines = window.monitor.arm_view.path_targets
+    assert lines == (1, 4)
+    kinematics = window.context.robot.kinematics
+    expected = [_xyz_of(kinematics.fk(move.joints)) for move in preview.plan.run.moves]
+    assert np.allclose(targets, expected, atol=1e-3)
+    window.monitor.arm_view.point_clicked.emit(4)
+    assert editor.view.textCursor().blockNumber() + 1 == 4
+    editor.set_text(OUT_OF_REACH)
+    qtbot.waitUntil(lambda: {("P017", 2), ("P010", 3)} <= _listed(window.problems), timeout=10_000)
+
+
+def _listed(problems: ProblemsPanel) -> set[tuple[str, int]]:
+    model = problems.model
+    return {(model.finding(row).code, model.finding(row).line) for row in range(model.rowCount())}
+
+
+def _xyz_of(pose) -> np.ndarray:
+    return np.array([pose.x, pose.y, pose.z])

@@ -1,0 +1,101 @@
+"""The window's Arm dock against the simulated controller: the view follows a jog (its joints reach the
+simulator's), says whether the position is live, is rebuilt when the parameters change, and the plots get
+the jog's samples from the session's history."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import replace
+
+import pytest
+from studio_fixtures import close_window, connect_sim, open_window
+
+from app.device.messages import Mode
+from app.device.protocol import JogDirection
+from app.device.simulator.controller import SimulatedController
+from app.ui.main_window import MainWindow
+
+TOLERANCE_DEG = 0.01  # a pulse of the vendor's J2 is ~0.001°
+
+
+@pytest.fixture
+def connected(qtbot, tmp_path) -> Iterator[tuple[MainWindow, SimulatedController]]:
+    window = open_window(qtbot, tmp_path)
+    try:
+        connect_sim(qtbot, window, tmp_path)
+        session = window.context.session
+        assert session.set_mode(Mode.DEBUG).result(5) is Mode.DEBUG
+        assert session.link is not None
+        yield window, session.link.port.controller
+    finally:
+        close_window(window)
+
+
+def _jog(qtbot, controller: SimulatedController, window: MainWindow, joint: int, seconds: float) -> None:
+    """Holds `joint`'s jog for `seconds` of simulated time, then lets it stop."""
+
+    def moving_after(step: float) -> bool:  # time passes only in small steps, as the bytes arrive
+        controller.advance(step)
+        return not controller.at_rest
+
+    session = window.context.session
+    session.jog(joint, JogDirection.PLUS)
+    qtbot.waitUntil(lambda: moving_after(0.01), timeout=5000)
+    for _ in range(round(seconds / 0.05)):
+        controller.advance(0.05)
+    session.jog_stop(joint)
+    qtbot.waitUntil(lambda: not moving_after(0.02), timeout=5000)
+
+
+def _matches(window: MainWindow, controller: SimulatedController) -> bool:
+    shown = window.monitor.arm_view.displayed_joints
+    return all(abs(a - b) <= TOLERANCE_DEG for a, b in zip(shown, controller.joints_deg, strict=True))
+
+
+def test_the_view_follows_a_jog_to_the_simulators_joints(qtbot, connected) -> None:
+    window, controller = connected
+    window.docks["arm_dock"].raise_()  # the view follows while it can be seen
+    view, state = window.monitor.arm_view, window.monitor.arm_panel.position_state
+    before = view.displayed_joints
+    _jog(qtbot, controller, window, 2, 1.0)
+    j2 = controller.joints_deg[1]
+    assert abs(j2 - before[1]) > 1.0  # the jog moved J2 far enough to tell
+    qtbot.waitUntil(lambda: _matches(window, controller) and not view.gliding, timeout=10_000)
+    assert view.displayed_joints[0] == pytest.approx(before[0], abs=TOLERANCE_DEG)  # J1 stayed
+    assert state.text() == "Position: live"
+    # The plots pull the same readings from the session's history: J2 ends where the simulator has it.
+    qtbot.waitUntil(lambda: len(window.context.session.history) > 0, timeout=5000)
+    _time, pulses = window.context.session.history.latest()
+    assert pulses[1] == pytest.approx(controller.joints_pulses[1], abs=1)
+
+
+def test_the_view_says_so_before_any_position_is_read(qtbot, window) -> None:
+    assert window.monitor.arm_panel.position_state.text() == "Position: not read from the controller"
+    params = window.context.robot.parameters
+    assert window.monitor.arm_view.displayed_joints == pytest.approx(params.power_on_angles)
+
+
+def test_the_arm_is_built_anew_when_the_parameters_change(qtbot, window) -> None:
+    robot = window.context.robot
+    view = window.monitor.arm_view
+    tcp_before = view.frames()[-1][:3, 3].copy()
+    longer = replace(robot.parameters, dh=replace(robot.parameters.dh, h2=robot.parameters.dh.h2 + 100.0))
+    robot.set_parameters(longer)
+    tcp_after = view.frames()[-1][:3, 3]
+    expected = robot.kinematics.frames(view.displayed_joints)[-1][:3, 3]
+    assert tcp_after == pytest.approx(expected)
+    assert abs(float(((tcp_after - tcp_before) ** 2).sum()) ** 0.5) > 50.0
+
+
+def test_behind_another_tab_the_view_waits_and_catches_up_when_shown(qtbot, connected) -> None:
+    window, controller = connected
+    window.docks["position_dock"].raise_()  # the Arm dock is tabbed behind it in the first layout
+    qtbot.waitUntil(lambda: window.monitor.arm_panel.visibleRegion().isEmpty())  # a tab behind: not hidden
+    view = window.monitor.arm_view
+    before = view.displayed_joints
+    _jog(qtbot, controller, window, 2, 1.0)
+    session = window.context.session
+    qtbot.waitUntil(lambda: abs((session.positions.pulses[1] or 0) - controller.joints_pulses[1]) <= 1)
+    assert view.displayed_joints == before
+    window.docks["arm_dock"].raise_()
+    qtbot.waitUntil(lambda: _matches(window, controller), timeout=10_000)
