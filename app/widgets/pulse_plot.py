@@ -9,6 +9,7 @@ window: `set_history`, `set_limits` (pulses, from `limits_in_pulses(params)`), `
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable, Sequence
 from enum import Enum
@@ -37,9 +38,11 @@ from app.widgets.background import BackgroundCall, Outcome
 from app.widgets.pulse_series import (
     JOINT_COUNT,
     PulseSource,
+    around_range,
     hold_gaps,
     in_range,
     nearest,
+    peak_decimate,
     speeds,
     wall_time_text,
     write_csv,
@@ -100,9 +103,9 @@ class PulsePlot(QWidget):
         self._limits: list[tuple[float, float]] | None = None
         self._times = np.empty(0)
         self._pulses = np.empty((0, JOINT_COUNT))
-        self._speed_times = np.empty(0)
-        self._speeds = np.empty((0, JOINT_COUNT))
+        self._speed_cache: tuple[np.ndarray, np.ndarray] | None = None  # derived when first needed
         self._shown_key: tuple[int, float] | None = None
+        self._stale: set[PlotView] = set()  # views whose curves lag the samples (drawn when shown)
         self._cursor_x: float | None = None
         self._saver = BackgroundCall("plot-export", self)
         self._saver.finished.connect(self._on_saved)
@@ -139,17 +142,22 @@ class PulsePlot(QWidget):
                 axis.setTextPen(ink)
             item.setLabel("left", units[view])
             item.showGrid(x=True, y=True, alpha=0.25)
-            item.setDownsampling(auto=True, mode="peak")
-            item.setClipToView(True)
             item.setMenuEnabled(False)
+            item.hideButtons()  # its auto-range would fit the drawn slice; Follow brings the window back
             box = item.getViewBox()
-            box.setAutoVisible(y=True)
-            box.enableAutoRange(axis=pg.ViewBox.YAxis)
+            box.disableAutoRange()  # following sets both ranges itself: pyqtgraph's bounds cost ms a frame
             box.sigRangeChangedManually.connect(self._on_range_changed_by_hand)
+            box.sigXRangeChanged.connect(lambda *_, shown=view: self._stale.add(shown))
+            box.sigResized.connect(lambda *_, shown=view: self._stale.add(shown))
+            # Curves of what is in view only, peak-decimated to two points a pixel by `_draw_stale` for all
+            # six joints at once: a fifth of the time PlotDataItem's clipToView and peak downsampling took
+            # per curve (measured in tests/benchmarks/bench_plot.py).
             self._curves[view] = [
-                item.plot(pen=pg.mkPen(colour, width=1), skipFiniteCheck=True, name=f"J{j}")
+                pg.PlotCurveItem(pen=pg.mkPen(colour, width=1), skipFiniteCheck=True, name=f"J{j}")
                 for j, colour in enumerate(JOINT_COLOURS, start=1)
             ]
+            for curve in self._curves[view]:
+                item.addItem(curve)
             line = pg.InfiniteLine(
                 angle=90, movable=False, pen=pg.mkPen(ink, width=1, style=Qt.PenStyle.DotLine)
             )
@@ -159,7 +167,9 @@ class PulsePlot(QWidget):
             widget.scene().sigMouseMoved.connect(self._on_mouse_moved)
             self._plots[view] = widget
             self.tabs.addTab(widget, titles[view])
-        self._plots[PlotView.SPEED].setXLink(self._plots[PlotView.PULSES])
+        # The time axes are linked by hand, at a change of tab: pyqtgraph's link would have the hidden view
+        # clip and downsample its six curves at every move of the shown one.
+        self._shown_view = PlotView.PULSES
         self.tabs.currentChanged.connect(self._on_tab_changed)
 
         pulses_item = self._plots[PlotView.PULSES].getPlotItem()
@@ -298,9 +308,7 @@ class PulsePlot(QWidget):
         self.follow_button.setChecked(following)
         self.follow_button.blockSignals(False)
         if following:
-            for widget in self._plots.values():
-                widget.getPlotItem().getViewBox().enableAutoRange(axis=pg.ViewBox.YAxis)
-            self._follow()
+            self._follow(force=True)
 
     def joint_visible(self, joint: int) -> bool:
         return self.joint_boxes[joint - 1].isChecked()
@@ -313,6 +321,7 @@ class PulsePlot(QWidget):
         for view in PlotView:
             self._curves[view][joint - 1].setVisible(shown)
         self._update_limit_visibility(joint)
+        self._follow(force=True)
 
     @property
     def view(self) -> PlotView:
@@ -333,7 +342,7 @@ class PulsePlot(QWidget):
 
     def visible_time_range(self) -> tuple[float, float]:
         """The x range in view, in the history's seconds."""
-        low, high = self._plots[PlotView.PULSES].getPlotItem().getViewBox().viewRange()[0]
+        low, high = self._box(self.view).viewRange()[0]
         return low - self.wall_offset, high - self.wall_offset
 
     def visible_samples(self) -> tuple[np.ndarray, np.ndarray]:
@@ -358,36 +367,93 @@ class PulsePlot(QWidget):
 
     @Slot()
     def refresh(self) -> None:
-        """Pull the window from the history and redraw (the timer's slot; nothing while paused)."""
+        """Pull the window from the history and redraw (the timer's slot). Paused, only a zoom or pan by hand
+        is redrawn, from the samples held."""
         if self._paused:
+            self._draw_stale()
             return
+        changed = False
         if self._history is not None:
             times, pulses = self._history.window(self._window_s)
             key = (len(times), float(times[-1]) if len(times) else 0.0)
             if key != self._shown_key:
                 self._shown_key = key
-                self._show(np.asarray(times, dtype=np.float64), np.asarray(pulses))
-        self._follow()
+                self._take(np.asarray(times, dtype=np.float64), np.asarray(pulses))
+                changed = True
+        # The range first: the curves are then cut to the range they are shown in once.
+        self._follow(force=changed)
+        self._draw_stale()
 
     def _show(self, times: np.ndarray, pulses: np.ndarray) -> None:
+        self._take(times, pulses)
+        self._follow(force=True)
+        self._draw_stale()
+
+    def _take(self, times: np.ndarray, pulses: np.ndarray) -> None:
         self._times, self._pulses = times, pulses
-        self._speed_times, self._speeds = speeds(times, pulses)
-        drawn_times, drawn_pulses = hold_gaps(times, pulses)
-        self._draw(PlotView.PULSES, drawn_times, drawn_pulses)
-        self._draw(PlotView.SPEED, self._speed_times, self._speeds)
+        self._speed_cache = None
+        self._stale = set(PlotView)
         self._update_cursor_text()
 
-    def _draw(self, view: PlotView, times: np.ndarray, values: np.ndarray) -> None:
+    def _draw_stale(self) -> None:
+        view = self.view
+        if view not in self._stale:
+            return
+        self._stale.discard(view)
+        box = self._box(view)
+        low, high = box.viewRange()[0]
+        times, values = around_range(*self._samples(view), low - self.wall_offset, high - self.wall_offset)
+        if view is PlotView.PULSES:
+            times, values = hold_gaps(times, values)
+        times, values = peak_decimate(times, values, max(int(box.width()), 1))
         x = times + self.wall_offset
         for j, curve in enumerate(self._curves[view]):
             curve.setData(x, values[:, j] if len(values) else np.empty(0), skipFiniteCheck=True)
 
-    def _follow(self) -> None:
+    def _samples(self, view: PlotView) -> tuple[np.ndarray, np.ndarray]:
+        """The samples a view shows: the pulses, or the speeds derived from them."""
+        if view is PlotView.PULSES:
+            return self._times, self._pulses
+        if self._speed_cache is None:
+            self._speed_cache = speeds(self._times, self._pulses)
+        return self._speed_cache
+
+    def _follow(self, force: bool = False) -> None:
+        """While following: the time axis ends at now (to the pixel: a 10-minute window moves a pixel every
+        0.75 s, not at every frame), the value axis holds the shown joints' values within it, refitted only
+        when they leave it or fill less than a third of it (`force`: refitted now)."""
         if not self._following or self._paused:
             return
-        now = self._clock() + self.wall_offset
-        box = self._plots[PlotView.PULSES].getPlotItem().getViewBox()
-        box.setXRange(now - self._window_s, now, padding=0)
+        box = self._box(self.view)
+        pixel = self._window_s / max(box.width(), 1.0)
+        high = math.ceil((self._clock() + self.wall_offset) / pixel) * pixel
+        x_range: tuple[float, float] | None = (high - self._window_s, high)
+        (x_now, y_now) = box.viewRange()
+        if not force and _same(x_now, x_range, pixel):
+            x_range = None
+        y_range = None
+        values = self._value_span(x_range or (x_now[0], x_now[1]))
+        if values is not None:
+            low, high = values
+            span = high - low or max(abs(high) * 0.1, 1.0)
+            inside = y_now[0] <= low and high <= y_now[1]
+            if force or not inside or y_now[1] - y_now[0] > 3 * span:
+                y_range = (low - 0.1 * span, high + 0.1 * span)
+        if x_range is not None or y_range is not None:
+            box.setRange(xRange=x_range, yRange=y_range, padding=0)
+
+    def _box(self, view: PlotView) -> pg.ViewBox:
+        return self._plots[view].getPlotItem().getViewBox()
+
+    def _value_span(self, x_range: tuple[float, float]) -> tuple[float, float] | None:
+        """The lowest and highest value of the shown joints in `x_range`; None without samples."""
+        times, values = self._samples(self.view)
+        shown = [j for j in range(JOINT_COUNT) if self.joint_boxes[j].isChecked()]
+        _, visible = in_range(times, values, x_range[0] - self.wall_offset, x_range[1] - self.wall_offset)
+        if not shown or not len(visible):
+            return None
+        columns = visible[:, shown]
+        return float(columns.min()), float(columns.max())
 
     # --- the cursor -------------------------------------------------------------------------------------
     @Slot(object)
@@ -413,7 +479,7 @@ class PulsePlot(QWidget):
     def _update_cursor_text(self) -> None:
         x = self._cursor_x
         speed = self.view is PlotView.SPEED
-        times, values = (self._speed_times, self._speeds) if speed else (self._times, self._pulses)
+        times, values = self._samples(self.view) if x is not None else (self._times, self._pulses)
         i = None if x is None else nearest(times + self.wall_offset, x)
         if i is None:
             self.cursor_label.setText(self.tr("Move the mouse over the plot to read the values."))
@@ -484,6 +550,11 @@ class PulsePlot(QWidget):
 
     @Slot(int)
     def _on_tab_changed(self, _index: int) -> None:
+        low, high = self._box(self._shown_view).viewRange()[0]
+        self._shown_view = self.view
+        self._box(self.view).setXRange(low, high, padding=0)
+        self._follow(force=True)
+        self._draw_stale()
         self._update_cursor_text()
 
     @Slot(object)
@@ -495,6 +566,10 @@ class PulsePlot(QWidget):
         shown = self._limits is not None and self.joint_visible(joint)
         for line in self._limit_lines[joint - 1]:
             line.setVisible(shown)
+
+
+def _same(now: Sequence[float], wanted: tuple[float, float], tolerance: float) -> bool:
+    return abs(now[0] - wanted[0]) <= tolerance * 0.5 and abs(now[1] - wanted[1]) <= tolerance * 0.5
 
 
 def _reading(value: float) -> str:

@@ -65,6 +65,38 @@ def in_range(times: np.ndarray, values: np.ndarray, low: float, high: float) -> 
     return times[start:stop], values[start:stop]
 
 
+def around_range(
+    times: np.ndarray, values: np.ndarray, low: float, high: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """The samples in `low … high` and one more on each side, so that lines run on to the edges."""
+    start = max(int(np.searchsorted(times, low, side="left")) - 1, 0)
+    stop = min(int(np.searchsorted(times, high, side="right")) + 1, len(times))
+    return times[start:stop], values[start:stop]
+
+
+def peak_decimate(times: np.ndarray, values: np.ndarray, bins: int) -> tuple[np.ndarray, np.ndarray]:
+    """At most `2 · bins` points and a partial run: runs of consecutive samples, each as its lowest and
+    highest value per column (all a 1 px line can show of a pixel's column), at the run's middle time. The
+    samples past the last whole run are kept as they are, so the newest stay exact. Fewer than `2 · bins`:
+    unchanged."""
+    n = len(times)
+    if bins < 1 or n <= 2 * bins:
+        return times, values
+    run = -(-n // bins)  # at most `bins` whole runs
+    whole = (n // run) * run
+    blocks = values[:whole].reshape(whole // run, run, values.shape[1])
+    # A loop over the run's few positions, whole arrays each: five times faster than min(axis=1) here.
+    low = blocks[:, 0].astype(np.float64)
+    high = low.copy()
+    for k in range(1, run):
+        np.minimum(low, blocks[:, k], out=low)
+        np.maximum(high, blocks[:, k], out=high)
+    peaks = np.empty((2 * len(low), values.shape[1]), dtype=np.result_type(values, np.float64))
+    peaks[0::2], peaks[1::2] = low, high
+    middles = np.repeat(times[run // 2 : whole : run], 2)
+    return np.concatenate((middles, times[whole:])), np.concatenate((peaks, values[whole:]))
+
+
 def nearest(times: np.ndarray, x: float) -> int | None:
     """The index of the sample nearest to `x` (times sorted); None without samples."""
     if len(times) == 0:

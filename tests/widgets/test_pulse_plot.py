@@ -78,8 +78,9 @@ def plot(qtbot, history, clock) -> PulsePlot:
 
 
 def curve_data(plot: PulsePlot, view: PlotView, joint: int) -> tuple[np.ndarray, np.ndarray]:
-    """What the curve holds (a view not shown draws it clipped to its empty box: see `getData`)."""
-    x, y = plot.curve(view, joint).getOriginalDataset()
+    """What the curve draws, in the history's seconds (all samples in view while they are fewer than two
+    a pixel)."""
+    x, y = plot.curve(view, joint).getData()
     return (np.empty(0), np.empty(0)) if x is None else (np.asarray(x) - OFFSET, np.asarray(y))
 
 
@@ -91,9 +92,6 @@ def test_samples_appear_in_the_curves_on_the_plots_own_timer(qtbot, plot, histor
     np.testing.assert_allclose(x, history.times, atol=1e-6)
     np.testing.assert_array_equal(y, np.full(50, 100.0))
     np.testing.assert_array_equal(curve_data(plot, PlotView.PULSES, 3)[1], np.full(50, -300.0))
-    drawn_x, drawn_y = plot.curve(PlotView.PULSES, 1).getData()  # on screen: all 50 (no downsampling)
-    np.testing.assert_allclose(drawn_x - OFFSET, history.times, atol=1e-6)
-    np.testing.assert_array_equal(drawn_y, np.full(50, 100.0))
     assert history.asked[-1] == 600.0  # the default window: 10 minutes
 
 
@@ -112,6 +110,7 @@ def test_a_ramp_in_j2_shows_in_j2s_curves_only(plot, history, clock):
     assert len(j2) == 40 and np.all(np.diff(j2) > 0) and j2[-1] - j2[0] == pytest.approx(250.0 * 3.9)
     for joint in (1, 3, 4, 5, 6):
         assert np.ptp(curve_data(plot, PlotView.PULSES, joint)[1]) == 0
+    plot.set_view(PlotView.SPEED)  # drawn once shown
     _, speed = curve_data(plot, PlotView.SPEED, 2)
     np.testing.assert_allclose(speed, np.full(39, 250.0))
     for joint in (1, 3, 4, 5, 6):
@@ -127,6 +126,27 @@ def test_a_pause_in_polling_is_drawn_as_the_arm_standing_still(plot, history, cl
     # J2 held at its last value until one poll interval before the next sample
     assert x[-2] == pytest.approx(1010.0 - STEP) and j2[-2] == pytest.approx(5090.0)
     assert plot.shown_samples()[0].size == 11  # the held point is drawn, never exported
+
+
+def test_a_full_window_is_drawn_at_two_points_a_pixel_with_its_peaks_and_in_full_when_zoomed(
+    plot, history, clock
+):
+    ramp(history, clock, 1000.0, 6000)  # ten minutes at 10 Hz
+    history.rows[2345][3] = 90_000.0  # one poll of J4 far off
+    plot.refresh()
+    width = plot.plot_widget(PlotView.PULSES).getPlotItem().getViewBox().width()
+    x, j4 = curve_data(plot, PlotView.PULSES, 4)
+    assert len(x) <= 2 * width + 20
+    assert j4.max() == 90_000.0 and j4.min() == 0.0
+    # Zoomed in by hand to 20 s: every sample there is drawn as it is.
+    plot.set_following(False)
+    spike = history.times[2345]
+    plot.plot_widget(PlotView.PULSES).setXRange(OFFSET + spike - 10, OFFSET + spike + 10, padding=0)
+    plot.refresh()
+    x, j4 = curve_data(plot, PlotView.PULSES, 4)
+    inside = [t for t in history.times if spike - 10 <= t <= spike + 10]
+    np.testing.assert_allclose(x[1:-1], inside, atol=1e-6)  # and one each side, to the edges
+    assert list(j4).count(90_000.0) == 1
 
 
 def test_hide_and_show_a_joint(qtbot, plot, history, clock):
@@ -170,13 +190,16 @@ def test_the_window_box_changes_the_window_and_the_time_axis(plot, history, cloc
     plot.window_box.setCurrentIndex(0)
     assert history.asked[-1] == 60.0
     low, high = plot.visible_time_range()
-    assert (low, high) == (pytest.approx(clock.now - 60.0), pytest.approx(clock.now))
+    pixel = 60.0 / plot.plot_widget(PlotView.PULSES).getPlotItem().getViewBox().width()
+    assert high - low == pytest.approx(60.0)
+    assert clock.now <= high <= clock.now + pixel  # it moves by whole pixels
 
 
 def test_the_two_views_share_their_time_axis(plot, history, clock):
     ramp(history, clock, 1000.0, 20)
     plot.set_following(False)
     plot.plot_widget(PlotView.PULSES).setXRange(OFFSET + 1000.5, OFFSET + 1001.0, padding=0)
+    plot.set_view(PlotView.SPEED)
     low, high = plot.plot_widget(PlotView.SPEED).getPlotItem().getViewBox().viewRange()[0]
     assert (low, high) == (pytest.approx(OFFSET + 1000.5), pytest.approx(OFFSET + 1001.0))
 
@@ -200,7 +223,8 @@ def test_panning_by_hand_stops_following(qtbot, plot, history, clock):
     plot.refresh()
     assert plot.visible_time_range() == panned
     plot.follow_button.click()
-    assert plot.visible_time_range()[1] == pytest.approx(clock.now)
+    pixel = plot.window_seconds / view.getPlotItem().getViewBox().width()
+    assert clock.now <= plot.visible_time_range()[1] <= clock.now + pixel
 
 
 def rows_of(image: QImage, colour: str) -> list[int]:

@@ -1,0 +1,81 @@
+"""The pulse plot's numbers: speeds, held gaps, ranges, peak decimation, the CSV text."""
+
+from __future__ import annotations
+
+from datetime import datetime
+
+import numpy as np
+import pytest
+
+from app.widgets.pulse_series import (
+    around_range,
+    csv_text,
+    hold_gaps,
+    in_range,
+    nearest,
+    peak_decimate,
+    speeds,
+)
+
+
+def test_speeds_are_pulses_per_second_between_samples_at_the_later_one():
+    times = np.array([0.0, 0.1, 0.3, 0.3, 0.4])
+    pulses = np.zeros((5, 6))
+    pulses[:, 1] = [0, 10, 30, 30, 20]
+    at, rates = speeds(times, pulses)
+    np.testing.assert_allclose(at, [0.1, 0.3, 0.4])  # the two samples at 0.3 s give no speed
+    np.testing.assert_allclose(rates[:, 1], [100.0, 100.0, -100.0])
+    assert not rates[:, [0, 2, 3, 4, 5]].any()
+    assert speeds(times[:1], pulses[:1])[1].shape == (0, 6)
+
+
+def test_a_gap_in_the_polls_holds_the_last_position_until_one_interval_before_the_next():
+    times = np.array([0.0, 0.1, 0.2, 5.0, 5.1])
+    pulses = np.arange(30, dtype=float).reshape(5, 6)
+    held_times, held = hold_gaps(times, pulses)
+    np.testing.assert_allclose(held_times, [0.0, 0.1, 0.2, 4.9, 5.0, 5.1])
+    np.testing.assert_array_equal(held[3], pulses[2])
+    np.testing.assert_array_equal(held[[0, 1, 2, 4, 5]], pulses)
+    steady = np.arange(10) * 0.1
+    assert hold_gaps(steady, np.zeros((10, 6)))[0] is steady
+
+
+def test_ranges_and_the_nearest_sample():
+    times = np.arange(10.0)
+    values = np.arange(60.0).reshape(10, 6)
+    t, v = in_range(times, values, 2.5, 5.0)
+    np.testing.assert_array_equal(t, [3.0, 4.0, 5.0])
+    np.testing.assert_array_equal(v[:, 0], [18.0, 24.0, 30.0])
+    np.testing.assert_array_equal(around_range(times, values, 2.5, 5.0)[0], [2.0, 3.0, 4.0, 5.0, 6.0])
+    np.testing.assert_array_equal(around_range(times, values, -5.0, 100.0)[0], times)
+    assert [nearest(times, x) for x in (-3.0, 2.4, 2.6, 42.0)] == [0, 2, 3, 9]
+    assert nearest(np.empty(0), 1.0) is None
+
+
+def test_peak_decimation_keeps_every_extreme_and_the_newest_samples():
+    rng = np.random.default_rng(12)
+    times = np.arange(6007) * 0.1
+    values = rng.normal(size=(6007, 6)) * 1000
+    values[1234, 3] = 1e6  # a spike of one sample in J4
+    values[4321, 0] = -1e6
+    x, y = peak_decimate(times, values, 700)
+    assert len(x) <= 2 * 700 + 9
+    np.testing.assert_array_equal(y.max(axis=0), values.max(axis=0))
+    np.testing.assert_array_equal(y.min(axis=0), values.min(axis=0))
+    assert np.all(np.diff(x) >= 0)
+    whole = (6007 // 9) * 9  # runs of 9 samples; the 4 after the last whole run kept as they are
+    np.testing.assert_array_equal(x[-4:], times[whole:])
+    np.testing.assert_array_equal(y[-4:], values[whole:])
+    few_t, few_v = peak_decimate(times[:1000], values[:1000], 700)  # under two a bin: as they are
+    np.testing.assert_array_equal(few_t, times[:1000])
+    np.testing.assert_array_equal(few_v, values[:1000])
+
+
+def test_the_csv_has_local_times_and_whole_pulses():
+    times = np.array([10.0, 10.25])
+    pulses = np.array([[1, 2, 3, 4, 5, 6], [-1, 0, 2.5, 4, 5, 6]], dtype=float)
+    lines = csv_text(times, pulses, wall_offset=1_780_000_000.0).splitlines()
+    assert lines[0] == "time,J1,J2,J3,J4,J5,J6"
+    stamp, *rest = lines[2].split(",")
+    assert datetime.fromisoformat(stamp).timestamp() == pytest.approx(1_780_000_010.25)
+    assert rest == ["-1", "0", "2.5", "4", "5", "6"]
