@@ -33,6 +33,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from app.device.position_history import joint_speeds
 from app.robot.params.model import RobotParameters
 from app.widgets.background import BackgroundCall, Outcome
 from app.widgets.pulse_series import (
@@ -43,7 +44,6 @@ from app.widgets.pulse_series import (
     in_range,
     nearest,
     peak_decimate,
-    speeds,
     wall_time_text,
     write_csv,
 )
@@ -407,15 +407,20 @@ class PulsePlot(QWidget):
             times, values = hold_gaps(times, values)
         times, values = peak_decimate(times, values, max(int(box.width()), 1))
         x = times + self.wall_offset
+        gaps = np.isnan(values).any(axis=0) if len(values) else np.zeros(JOINT_COUNT, dtype=bool)
         for j, curve in enumerate(self._curves[view]):
-            curve.setData(x, values[:, j] if len(values) else np.empty(0), skipFiniteCheck=True)
+            y = values[:, j] if len(values) else np.empty(0)
+            if gaps[j]:  # a joint not reported yet: its line starts at its first reading
+                curve.setData(x, y, connect="finite", skipFiniteCheck=False)
+            else:
+                curve.setData(x, y, connect="all", skipFiniteCheck=True)
 
     def _samples(self, view: PlotView) -> tuple[np.ndarray, np.ndarray]:
         """The samples a view shows: the pulses, or the speeds derived from them."""
         if view is PlotView.PULSES:
             return self._times, self._pulses
         if self._speed_cache is None:
-            self._speed_cache = speeds(self._times, self._pulses)
+            self._speed_cache = (self._times, joint_speeds(self._times, self._pulses))
         return self._speed_cache
 
     def _follow(self, force: bool = False) -> None:
@@ -453,7 +458,9 @@ class PulsePlot(QWidget):
         if not shown or not len(visible):
             return None
         columns = visible[:, shown]
-        return float(columns.min()), float(columns.max())
+        if np.isnan(columns).all():
+            return None
+        return float(np.nanmin(columns)), float(np.nanmax(columns))
 
     # --- the cursor -------------------------------------------------------------------------------------
     @Slot(object)
@@ -573,6 +580,8 @@ def _same(now: Sequence[float], wanted: tuple[float, float], tolerance: float) -
 
 
 def _reading(value: float) -> str:
+    if not math.isfinite(float(value)):
+        return "—"
     number = round(float(value), 1)
     return str(int(number)) if number.is_integer() else f"{number:.1f}"
 

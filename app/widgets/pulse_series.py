@@ -1,9 +1,10 @@
-"""The numbers behind the pulse plot, without Qt: speeds from samples, gaps held, a time range, the CSV."""
+"""The numbers behind the pulse plot, without Qt: gaps held, a time range, peak decimation, the CSV."""
 
 from __future__ import annotations
 
 import csv
 import io
+import math
 from datetime import datetime
 from pathlib import Path
 from typing import Protocol
@@ -47,17 +48,6 @@ def hold_gaps(times: np.ndarray, pulses: np.ndarray) -> tuple[np.ndarray, np.nda
     return out_times, out_pulses
 
 
-def speeds(times: np.ndarray, pulses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Joint speeds in pulses/s between consecutive samples, placed at the later sample's time (rows
-    with no time between them are dropped: no speed can be told from them)."""
-    if len(times) < 2:
-        return np.empty(0), np.empty((0, pulses.shape[1] if pulses.ndim == 2 else JOINT_COUNT))
-    dt = np.diff(times)
-    keep = dt > 0
-    rates = np.diff(pulses.astype(np.float64), axis=0)[keep] / dt[keep, None]
-    return times[1:][keep], rates
-
-
 def in_range(times: np.ndarray, values: np.ndarray, low: float, high: float) -> tuple[np.ndarray, np.ndarray]:
     """The samples with `low <= time <= high` (times sorted)."""
     start = int(np.searchsorted(times, low, side="left"))
@@ -86,11 +76,12 @@ def peak_decimate(times: np.ndarray, values: np.ndarray, bins: int) -> tuple[np.
     whole = (n // run) * run
     blocks = values[:whole].reshape(whole // run, run, values.shape[1])
     # A loop over the run's few positions, whole arrays each: five times faster than min(axis=1) here.
+    # fmin and fmax pass NaN (a joint not reported yet) over where a run has a number.
     low = blocks[:, 0].astype(np.float64)
     high = low.copy()
     for k in range(1, run):
-        np.minimum(low, blocks[:, k], out=low)
-        np.maximum(high, blocks[:, k], out=high)
+        np.fmin(low, blocks[:, k], out=low)
+        np.fmax(high, blocks[:, k], out=high)
     peaks = np.empty((2 * len(low), values.shape[1]), dtype=np.result_type(values, np.float64))
     peaks[0::2], peaks[1::2] = low, high
     middles = np.repeat(times[run // 2 : whole : run], 2)
@@ -117,7 +108,8 @@ def wall_time_text(wall: float, with_date: bool = False) -> str:
 
 
 def csv_text(times: np.ndarray, pulses: np.ndarray, wall_offset: float) -> str:
-    """`time,J1,…,J6`: the local time of each sample (ISO 8601, ms) and its pulses."""
+    """`time,J1,…,J6`: the local time of each sample (ISO 8601, ms) and its pulses (empty where a joint
+    was not reported yet)."""
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
     writer.writerow(["time", *(f"J{j}" for j in range(1, pulses.shape[1] + 1))])
@@ -137,4 +129,6 @@ def write_csv(path: Path, times: np.ndarray, pulses: np.ndarray, wall_offset: fl
 
 def _number(value: float) -> str:
     number = float(value)
+    if not math.isfinite(number):
+        return ""
     return str(int(number)) if number.is_integer() else f"{number:g}"

@@ -112,9 +112,9 @@ def test_a_ramp_in_j2_shows_in_j2s_curves_only(plot, history, clock):
         assert np.ptp(curve_data(plot, PlotView.PULSES, joint)[1]) == 0
     plot.set_view(PlotView.SPEED)  # drawn once shown
     _, speed = curve_data(plot, PlotView.SPEED, 2)
-    np.testing.assert_allclose(speed, np.full(39, 250.0))
+    np.testing.assert_allclose(speed, np.full(40, 250.0))
     for joint in (1, 3, 4, 5, 6):
-        np.testing.assert_array_equal(curve_data(plot, PlotView.SPEED, joint)[1], np.zeros(39))
+        np.testing.assert_array_equal(curve_data(plot, PlotView.SPEED, joint)[1], np.zeros(40))
 
 
 def test_a_pause_in_polling_is_drawn_as_the_arm_standing_still(plot, history, clock):
@@ -147,6 +147,25 @@ def test_a_full_window_is_drawn_at_two_points_a_pixel_with_its_peaks_and_in_full
     inside = [t for t in history.times if spike - 10 <= t <= spike + 10]
     np.testing.assert_allclose(x[1:-1], inside, atol=1e-6)  # and one each side, to the edges
     assert list(j4).count(90_000.0) == 1
+
+
+def test_joints_not_reported_yet_start_at_their_first_reading(plot, history, clock, tmp_path):
+    nan = float("nan")
+    for n in range(10):  # J4…J6 answer from the sixth poll on
+        history.add(1000.0 + n * STEP, [1.0, 2.0, 3.0, *([nan] * 3 if n < 5 else [4.0, 5.0, 6.0])])
+    clock.now = 1000.9
+    plot.refresh()
+    _, j5 = curve_data(plot, PlotView.PULSES, 5)
+    assert np.isnan(j5[:5]).all() and list(j5[5:]) == [5.0] * 5
+    low, high = plot.plot_widget(PlotView.PULSES).getPlotItem().getViewBox().viewRange()[1]
+    assert low < 1.0 and high > 6.0
+    plot.set_view(PlotView.SPEED)
+    plot.plot_widget(PlotView.SPEED).grab()  # the speeds of unknown joints are NaN too
+    widget = plot.plot_widget(PlotView.PULSES)
+    plot.set_view(PlotView.PULSES)
+    plot.show_cursor_at(OFFSET + 1000.1)
+    assert plot.cursor_text().endswith("J1 1  J2 2  J3 3  J4 —  J5 —  J6 — pulses")
+    widget.grab()
 
 
 def test_hide_and_show_a_joint(qtbot, plot, history, clock):

@@ -1,4 +1,4 @@
-"""The pulse plot's numbers: speeds, held gaps, ranges, peak decimation, the CSV text."""
+"""The pulse plot's numbers: held gaps, ranges, peak decimation, the CSV text."""
 
 from __future__ import annotations
 
@@ -14,19 +14,7 @@ from app.widgets.pulse_series import (
     in_range,
     nearest,
     peak_decimate,
-    speeds,
 )
-
-
-def test_speeds_are_pulses_per_second_between_samples_at_the_later_one():
-    times = np.array([0.0, 0.1, 0.3, 0.3, 0.4])
-    pulses = np.zeros((5, 6))
-    pulses[:, 1] = [0, 10, 30, 30, 20]
-    at, rates = speeds(times, pulses)
-    np.testing.assert_allclose(at, [0.1, 0.3, 0.4])  # the two samples at 0.3 s give no speed
-    np.testing.assert_allclose(rates[:, 1], [100.0, 100.0, -100.0])
-    assert not rates[:, [0, 2, 3, 4, 5]].any()
-    assert speeds(times[:1], pulses[:1])[1].shape == (0, 6)
 
 
 def test_a_gap_in_the_polls_holds_the_last_position_until_one_interval_before_the_next():
@@ -62,6 +50,9 @@ def test_peak_decimation_keeps_every_extreme_and_the_newest_samples():
     assert len(x) <= 2 * 700 + 9
     np.testing.assert_array_equal(y.max(axis=0), values.max(axis=0))
     np.testing.assert_array_equal(y.min(axis=0), values.min(axis=0))
+    values[:3000, 5] = np.nan  # J6 not reported for the first five minutes
+    _, y = peak_decimate(times, values, 700)
+    assert np.isnan(y[: 2 * (2997 // 9), 5]).all() and not np.isnan(y[2 * (3000 // 9 + 1) :, 5]).any()
     assert np.all(np.diff(x) >= 0)
     whole = (6007 // 9) * 9  # runs of 9 samples; the 4 after the last whole run kept as they are
     np.testing.assert_array_equal(x[-4:], times[whole:])
@@ -73,9 +64,10 @@ def test_peak_decimation_keeps_every_extreme_and_the_newest_samples():
 
 def test_the_csv_has_local_times_and_whole_pulses():
     times = np.array([10.0, 10.25])
-    pulses = np.array([[1, 2, 3, 4, 5, 6], [-1, 0, 2.5, 4, 5, 6]], dtype=float)
+    pulses = np.array([[1, 2, 3, 4, 5, np.nan], [-1, 0, 2.5, 4, 5, 6]], dtype=float)
     lines = csv_text(times, pulses, wall_offset=1_780_000_000.0).splitlines()
     assert lines[0] == "time,J1,J2,J3,J4,J5,J6"
     stamp, *rest = lines[2].split(",")
     assert datetime.fromisoformat(stamp).timestamp() == pytest.approx(1_780_000_010.25)
     assert rest == ["-1", "0", "2.5", "4", "5", "6"]
+    assert lines[1].endswith(",1,2,3,4,5,")  # J6 not reported yet
