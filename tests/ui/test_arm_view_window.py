@@ -4,6 +4,7 @@ the jog's samples from the session's history."""
 
 from __future__ import annotations
 
+import time
 from collections.abc import Iterator
 from dataclasses import replace
 
@@ -99,3 +100,18 @@ def test_behind_another_tab_the_view_waits_and_catches_up_when_shown(qtbot, conn
     assert view.displayed_joints == before
     window.docks["arm_dock"].raise_()
     qtbot.waitUntil(lambda: _matches(window, controller), timeout=10_000)
+
+
+def test_in_homing_mode_without_position_polls_the_view_says_since_when_the_position_is_stale(
+    qtbot, connected
+) -> None:
+    window, controller = connected
+    window.docks["arm_dock"].raise_()
+    state = window.monitor.arm_panel.position_state
+    _jog(qtbot, controller, window, 2, 0.5)  # a reading to be stale
+    qtbot.waitUntil(lambda: state.text() == "Position: live", timeout=5000)
+    assert window.context.session.set_mode(Mode.HOMING).result(5) is Mode.HOMING  # the arm runs on its own
+    qtbot.waitUntil(lambda: state.text().startswith("Position stale since "), timeout=5000)
+    stale_since = window.context.session.positions.stale_since
+    assert stale_since is not None
+    assert time.strftime("%H:%M:%S", time.localtime(stale_since)) in state.text()
