@@ -11,8 +11,11 @@ from enum import Enum
 
 import numpy as np
 import pyqtgraph.opengl as gl
+from OpenGL import GL
+from pyqtgraph.opengl.GLViewWidget import GLViewMixin
 from PySide6.QtCore import QPointF, Qt, QTimer, Signal, Slot
-from PySide6.QtGui import QColor, QMouseEvent, QOffscreenSurface, QOpenGLContext, QVector3D
+from PySide6.QtGui import QColor, QImage, QMouseEvent, QOffscreenSurface, QOpenGLContext, QVector3D, QWindow
+from PySide6.QtOpenGL import QOpenGLWindow
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QSizePolicy, QToolButton, QVBoxLayout, QWidget
 
 from app.robot.kinematics.base import Kinematics
@@ -68,16 +71,22 @@ def opengl_problem() -> str | None:
         surface.destroy()
 
 
-class GLArmScene(gl.GLViewWidget):
-    """pyqtgraph's view, telling a click from a drag and reporting a failed initialisation."""
+class GLArmScene(GLViewMixin, QOpenGLWindow):
+    """pyqtgraph's view on a QOpenGLWindow (shown in a window container): it draws straight to its window,
+    where a QOpenGLWidget draws into a texture that Qt then composes into the window, which with software
+    OpenGL (Mesa here, opengl32sw.dll on Windows) took some 11 ms a frame at 800×600, more than the scene.
+    Tells a click from a drag and reports a failed initialisation."""
 
     clicked = Signal(QPointF)
     failed = Signal(str)
 
-    def __init__(self, parent: QWidget | None = None) -> None:
-        super().__init__(parent)
+    def __init__(self, parent: QWindow | None = None) -> None:
+        super().__init__(QOpenGLWindow.UpdateBehavior.NoPartialUpdate, parent)
         self._press: QPointF | None = None
         self.failure: str | None = None
+
+    def devicePixelRatioF(self) -> float:  # what the mixin asks of a widget
+        return self.devicePixelRatio()
 
     def initializeGL(self) -> None:
         try:
@@ -103,9 +112,9 @@ class GLArmScene(gl.GLViewWidget):
         super().mouseReleaseEvent(ev)
 
 
-def create_gl_view(parent: QWidget) -> GLArmScene:
-    """The GL widget (tests replace this to stand for a machine where it cannot be made)."""
-    return GLArmScene(parent)
+def create_gl_view(holder: QWindow) -> GLArmScene:
+    """The GL window (tests replace this to stand for a machine where it cannot be made)."""
+    return GLArmScene(holder)
 
 
 class ArmView(QWidget):
@@ -140,10 +149,15 @@ class ArmView(QWidget):
         self._timer.timeout.connect(self._glide)
         self._label: QLabel | None = None
         self._gl: GLArmScene | None = None
+        self._container: QWidget | None = None
         problem = opengl_problem()
         if problem is None:
+            # The window's first parent, never shown: the container takes the window over and deletes it, but
+            # PySide counts a window made without a parent as Python's and deleted it before its container at
+            # exit, which crashed when the container's top-level window was destroyed after it.
+            self._holder = QWindow()
             try:
-                self._gl = create_gl_view(self)
+                self._gl = create_gl_view(self._holder)
             except Exception as exc:  # a driver that fails only when the widget is made
                 problem = str(exc) or type(exc).__name__
         if self._gl is None:
@@ -158,7 +172,20 @@ class ArmView(QWidget):
 
     @property
     def gl_widget(self) -> GLArmScene | None:
+        """The GL window (a QWindow in a container widget), None without OpenGL."""
         return self._gl
+
+    def render_image(self) -> QImage:
+        """The scene drawn now, as the window shows it (a null image without OpenGL)."""
+        if self._gl is None or not self._gl.isValid():
+            return QImage()
+        view = self._gl
+        view.makeCurrent()
+        GL.glViewport(0, 0, view.deviceWidth(), view.deviceHeight())
+        view.paintGL()  # into the back buffer, which grabFramebuffer reads
+        image = view.grabFramebuffer()
+        view.doneCurrent()
+        return image
 
     @property
     def unavailable_text(self) -> str:
@@ -310,8 +337,14 @@ class ArmView(QWidget):
     def _setup_scene(self, view: GLArmScene) -> None:
         view.setBackgroundColor(QColor.fromRgbF(*colours.BACKGROUND))
         view.opts["fov"] = _FOV_DEG
-        view.setMinimumSize(160, 120)
-        self._layout.addWidget(view)
+        self._toolbar = self._camera_toolbar()
+        self._layout.addWidget(self._toolbar)
+        container = QWidget.createWindowContainer(view, self)
+        container.setMinimumSize(160, 120)
+        container.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Expanding)
+        container.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
+        self._layout.addWidget(container, 1)
+        self._container = container
         view.clicked.connect(self._on_click)
         view.failed.connect(self._on_failed)
         self._grid = gl.GLGridItem(
@@ -334,12 +367,12 @@ class ArmView(QWidget):
         self._targets.setDepthValue(20)  # over the arm's ghost
         self._targets.setVisible(False)
         view.addItem(self._targets)
-        self._toolbar = self._camera_toolbar(view)
 
-    def _camera_toolbar(self, view: GLArmScene) -> QWidget:
-        bar = QWidget(view)
+    def _camera_toolbar(self) -> QWidget:
+        # Above the view, not over it: nothing can be drawn over a native window's container.
+        bar = QWidget(self)
         row = QHBoxLayout(bar)
-        row.setContentsMargins(4, 4, 4, 4)
+        row.setContentsMargins(2, 2, 2, 2)
         row.setSpacing(2)
         presets = (
             (CameraPreset.FRONT, self.tr("Front"), self.tr("View the arm from the front (+X)")),
@@ -361,8 +394,7 @@ class ArmView(QWidget):
         fit.clicked.connect(self.fit)
         row.addWidget(fit)
         self.camera_buttons[None] = fit
-        bar.adjustSize()
-        bar.move(6, 6)
+        row.addStretch(1)
         return bar
 
     def _show_unavailable(self, problem: str) -> None:
@@ -383,15 +415,16 @@ class ArmView(QWidget):
         QTimer.singleShot(0, self, lambda: self._drop_gl(problem))
 
     def _drop_gl(self, problem: str) -> None:
-        view, self._gl = self._gl, None
-        if view is None:
+        container, self._container, self._gl = self._container, None, None
+        if container is None:
             return
         self._timer.stop()
         self._arm = self._ghost = self._targets = None
         self._path_lines = {}
-        self._layout.removeWidget(view)
-        view.hide()
-        view.deleteLater()
+        for widget in (container, self._toolbar):
+            # Hidden, not deleted: the container goes with the view, as it does where OpenGL works.
+            self._layout.removeWidget(widget)
+            widget.hide()
         self._show_unavailable(problem)
 
     @Slot()

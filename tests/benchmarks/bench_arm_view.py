@@ -3,13 +3,16 @@ with a new position every frame, and the share of one core while it follows an a
 
 from __future__ import annotations
 
+import itertools
 import math
 import time
 
+import numpy as np
 from harness import benchmark
 from PySide6.QtCore import QCoreApplication, QEventLoop, Qt, QTimer
 from PySide6.QtWidgets import QApplication
 
+from app.program.dry_run import MoveKind
 from app.robot.kinematics import make_kinematics
 from app.robot.params.document import vendor_parameters
 from app.widgets.arm_view import ArmView, CameraPreset
@@ -39,6 +42,12 @@ def _joints(t: float) -> tuple[float, ...]:
     )
 
 
+def _path(view: ArmView) -> list[tuple]:
+    tcp = [view.frames(_joints(t))[7][:3, 3] for t in np.linspace(0.0, 6.0, 13)]
+    kinds = (MoveKind.POINT_TO_POINT, MoveKind.LINE)
+    return [(kinds[i % 2], np.array([a, b]), i + 1, True) for i, (a, b) in enumerate(itertools.pairwise(tcp))]
+
+
 def _view() -> ArmView:
     app = _application()
     params = vendor_parameters()
@@ -51,8 +60,17 @@ def _view() -> ArmView:
     deadline = time.monotonic() + 5
     while not view.gl_widget.isValid() and time.monotonic() < deadline:
         app.processEvents()
+    view.resize(800, 600 + view.height() - view.gl_widget.height())  # the GL window itself 800×600
+    for _ in range(10):
+        app.processEvents()
+    if (view.gl_widget.width(), view.gl_widget.height()) != (800, 600):
+        raise RuntimeError(
+            f"the GL window is {view.gl_widget.width()}×{view.gl_widget.height()}, not 800×600"
+        )
+    view.set_path(
+        _path(view)
+    )  # a program's path on screen; no ghost (translucent: ~8 ms more a frame in Mesa)
     view.set_camera(CameraPreset.ISO)
-    view.set_ghost((30.0, 10.0, -80.0, 0.0, -90.0, 0.0))
     for _ in range(10):
         app.processEvents()
     return view

@@ -45,9 +45,9 @@ def view(qtbot, needs_gl) -> Iterator[ArmView]:
 
 
 def render(view: ArmView) -> QImage:
-    gl_widget = view.gl_widget
-    assert gl_widget is not None
-    return gl_widget.grabFramebuffer()  # paints now
+    image = view.render_image()
+    assert not image.isNull()
+    return image
 
 
 def pixels_near(view: ArmView, image: QImage, at: QPointF, radius: int = 2) -> list[QColor]:
@@ -215,7 +215,7 @@ def test_the_path_is_drawn(view):
 
 
 def test_without_opengl_the_view_says_so_and_takes_every_call(qtbot, monkeypatch):
-    def no_gl(parent):
+    def no_gl(holder):
         raise RuntimeError("no GL here")
 
     monkeypatch.setattr(arm_view, "create_gl_view", no_gl)
@@ -251,7 +251,7 @@ def test_a_context_that_fails_to_initialise_gives_the_label(qtbot, monkeypatch, 
     def too_old(self):
         raise RuntimeError("pyqtgraph.opengl: Requires >= OpenGL 2.1; Found 1.4")
 
-    monkeypatch.setattr(arm_view.gl.GLViewWidget, "initializeGL", too_old)
+    monkeypatch.setattr(arm_view.GLViewMixin, "initializeGL", too_old)
     widget = ArmView()
     qtbot.addWidget(widget)
     widget.set_kinematics(KIN, PARAMS)
