@@ -24,6 +24,7 @@ from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
     QFileDialog,
+    QGraphicsScene,
     QHBoxLayout,
     QLabel,
     QPushButton,
@@ -164,6 +165,8 @@ class PulsePlot(QWidget):
             line.setVisible(False)
             item.addItem(line, ignoreBounds=True)
             self._cursor_lines[view] = line
+            # Every curve changes its shape at each redraw: a scene index only costs time here.
+            widget.scene().setItemIndexMethod(QGraphicsScene.ItemIndexMethod.NoIndex)
             widget.scene().sigMouseMoved.connect(self._on_mouse_moved)
             self._plots[view] = widget
             self.tabs.addTab(widget, titles[view])
