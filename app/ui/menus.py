@@ -41,6 +41,7 @@ class WindowMenus(QObject):
         self.view_menu.addSeparator()
         for dock in window.docks.values():
             self.view_menu.addAction(dock.toggleViewAction())
+        self.view_menu.addMenu(window.monitor.camera_menu)
         self.help_menu = bar.addMenu(self.tr("&Help"))
         self.help_menu.addAction(window.console.open_log_folder_action)
         self.help_menu.addAction(self._action(self.tr("&About RobotAnno Studio"), window.show_about))

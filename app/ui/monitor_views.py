@@ -8,12 +8,12 @@ import time
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QObject, Qt, QTimer, Slot
-from PySide6.QtWidgets import QDockWidget, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QDockWidget, QMenu, QVBoxLayout, QWidget
 
 from app.editor.path_preview import PathPreview
 from app.ui.context import StudioContext
 from app.ui.layouts import scrolling
-from app.widgets.arm_view import ArmView
+from app.widgets.arm_view import ArmView, CameraPreset
 from app.widgets.elided_label import ElidedLabel
 from app.widgets.pulse_plot import PulsePlot, limits_in_pulses
 
@@ -120,6 +120,7 @@ class MonitorViews(QObject):
         self.arm_dock.visibilityChanged.connect(self.preview.set_active)
         context.robot.changed.connect(self._share_parameters)
         window.documents.current_changed.connect(self._follow_document)
+        self.camera_menu = self._camera_menu()
         self._share_parameters()
         self._follow_document(None)
 
@@ -130,6 +131,32 @@ class MonitorViews(QObject):
         self._window.addDockWidget(area, dock)
         self._window.docks[name] = dock
         return dock
+
+    def _camera_menu(self) -> QMenu:
+        """The View menu's Arm camera entries: the presets and Fit, as the view's own buttons."""
+        menu = QMenu(self.tr("Arm &camera"), self._window)
+        names = {
+            CameraPreset.FRONT: self.tr("&Front"),
+            CameraPreset.SIDE: self.tr("&Side"),
+            CameraPreset.TOP: self.tr("&Top"),
+            CameraPreset.ISO: self.tr("&Iso"),
+        }
+        for preset, name in names.items():
+            action = menu.addAction(name)
+            action.triggered.connect(lambda _checked=False, chosen=preset: self.show_camera(chosen))
+        menu.addAction(self.tr("Fit the arm and the &path"), self.show_fit)
+        return menu
+
+    def show_camera(self, preset: CameraPreset) -> None:
+        self.arm_dock.show()
+        self.arm_dock.raise_()
+        self.arm_view.set_camera(preset)
+
+    @Slot()
+    def show_fit(self) -> None:
+        self.arm_dock.show()
+        self.arm_dock.raise_()
+        self.arm_view.fit()
 
     @Slot()
     def _share_parameters(self) -> None:

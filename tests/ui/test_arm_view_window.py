@@ -115,3 +115,16 @@ def test_in_homing_mode_without_position_polls_the_view_says_since_when_the_posi
     stale_since = window.context.session.positions.stale_since
     assert stale_since is not None
     assert time.strftime("%H:%M:%S", time.localtime(stale_since)) in state.text()
+
+
+def test_the_view_menu_turns_the_arm_camera_and_brings_the_arm_in_front(qtbot, window) -> None:
+    menu = window.monitor.camera_menu
+    assert menu.menuAction() in window.view_menu.actions()
+    window.docks["position_dock"].raise_()
+    top = next(a for a in menu.actions() if a.text() == "&Top")
+    top.trigger()
+    qtbot.waitUntil(lambda: not window.monitor.arm_panel.visibleRegion().isEmpty())
+    scene = window.monitor.arm_view.gl_widget
+    if scene is None:
+        pytest.skip("no OpenGL on this display")
+    assert (scene.opts["azimuth"], scene.opts["elevation"]) == (-90.0, 90.0)
