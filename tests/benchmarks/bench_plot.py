@@ -46,10 +46,11 @@ def _application() -> QApplication:
 
 
 @functools.cache
-def _measure() -> tuple[float, float, float, float]:
+def _measure() -> tuple[float, float, float, float, float]:
     """(median ms, p95 ms, median CPU ms) of one redraw (pull, cut to the view, decimate, set the six
     curves, paint the shown view), and the share of one core, in %, of the plot refreshing on its own 20 Hz
-    timer. The wall times count the waits for a core on a busy machine; the CPU time does not."""
+    timer with a new sample at every frame, and with one every other frame (the session's 10 Hz poll while
+    the arm moves). The wall times count the waits for a core on a busy machine; the CPU time does not."""
     app = _application()
     history = _MovingHistory()
     plot = PulsePlot(history, clock=history.now)
@@ -71,20 +72,26 @@ def _measure() -> tuple[float, float, float, float]:
         median = statistics.median(samples)
         p95 = samples[int(len(samples) * 0.95) - 1]
 
-        feeder = QTimer()
-        feeder.setInterval(50)
-        feeder.timeout.connect(history.advance)
-        loop = QEventLoop()
-        QTimer.singleShot(int(CPU_WINDOW_S * 1000), loop.quit)
-        feeder.start()
-        wall0, cpu0 = time.perf_counter(), time.process_time()
-        loop.exec()
-        share = (time.process_time() - cpu0) / (time.perf_counter() - wall0) * 100
-        feeder.stop()
-        return median, p95, statistics.median(cpu), share
+        return median, p95, statistics.median(cpu), _cpu_share(history, 50), _cpu_share(history, 100)
     finally:
         plot.close()
         app.processEvents()
+
+
+def _cpu_share(history: _MovingHistory, every_ms: int) -> float:
+    """This process's CPU time over CPU_WINDOW_S of the event loop, in % of the wall time, while the plot
+    refreshes on its own timer and the history gains a sample every `every_ms`."""
+    feeder = QTimer()
+    feeder.setInterval(every_ms)
+    feeder.timeout.connect(history.advance)
+    loop = QEventLoop()
+    QTimer.singleShot(int(CPU_WINDOW_S * 1000), loop.quit)
+    feeder.start()
+    wall0, cpu0 = time.perf_counter(), time.process_time()
+    loop.exec()
+    share = (time.process_time() - cpu0) / (time.perf_counter() - wall0) * 100
+    feeder.stop()
+    return share
 
 
 @benchmark("plot_update_ms", "ms", "< 8")
@@ -109,3 +116,10 @@ def plot_update_cpu_20hz() -> float:
     """The plot on its own 20 Hz timer for 5 s, one new sample per frame (this process's CPU time; the X
     server's drawing is not in it)."""
     return _measure()[3]
+
+
+@benchmark("plot_update_cpu_10hz_data", "% of one core")
+def plot_update_cpu_10hz_data() -> float:
+    """As plot_update_cpu_20hz with a new sample every 100 ms, the poll rate while the arm moves (at rest
+    nothing is polled and a refresh finds nothing to draw)."""
+    return _measure()[4]
