@@ -2,10 +2,72 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN" sourcelanguage="en">
 <context>
+    <name>ArmFollower</name>
+    <message>
+        <source>Position: not read from the controller</source>
+        <translation>位置：尚未从控制器读取</translation>
+    </message>
+    <message>
+        <source>Position stale since {time}: the arm may have moved since</source>
+        <translation>位置自 {time} 起未更新：机械臂可能已经移动</translation>
+    </message>
+    <message>
+        <source>Position: live</source>
+        <translation>位置：实时</translation>
+    </message>
+</context>
+<context>
     <name>ArmSketch</name>
     <message>
         <source>Side view at the power-on pose (J3 −90°, J5 −90°), lengths in mm. Dashed: not to scale.</source>
         <translation>上电姿态（J3 −90°，J5 −90°）的侧视图，长度单位 mm。虚线：未按比例。</translation>
+    </message>
+</context>
+<context>
+    <name>ArmView</name>
+    <message>
+        <source>Front</source>
+        <translation>正视</translation>
+    </message>
+    <message>
+        <source>View the arm from the front (+X)</source>
+        <translation>从正面（+X）观察机械臂</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>侧视</translation>
+    </message>
+    <message>
+        <source>View the arm from its side (−Y)</source>
+        <translation>从侧面（−Y）观察机械臂</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>俯视</translation>
+    </message>
+    <message>
+        <source>View the arm from above</source>
+        <translation>从上方观察机械臂</translation>
+    </message>
+    <message>
+        <source>Iso</source>
+        <translation>等轴</translation>
+    </message>
+    <message>
+        <source>View the arm from the front, side and above</source>
+        <translation>从正面、侧面和上方（等轴测）观察机械臂</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>适应</translation>
+    </message>
+    <message>
+        <source>Bring the arm and the path into view</source>
+        <translation>使机械臂和路径全部可见</translation>
+    </message>
+    <message>
+        <source>3D view unavailable: OpenGL {problem} (try the software renderer: set QT_OPENGL=software)</source>
+        <translation>3D 视图不可用：OpenGL {problem}（可尝试软件渲染：设置 QT_OPENGL=software）</translation>
     </message>
 </context>
 <context>
@@ -1141,8 +1203,8 @@
         <translation>程序放大，设备和控制台在旁边</translation>
     </message>
     <message>
-        <source>The pose, the device and a tall console, to watch a run</source>
-        <translation>位姿、设备和加高的控制台，用于观察运行</translation>
+        <source>The arm, its plots, the pose and the device, to watch a run</source>
+        <translation>机械臂、曲线、位姿和设备，用于监视运行</translation>
     </message>
     <message>
         <source>&amp;Reset layout</source>
@@ -1313,6 +1375,41 @@ Controller firmware: {firmware}</source>
     <message>
         <source>unknown</source>
         <translation>未知</translation>
+    </message>
+</context>
+<context>
+    <name>MonitorViews</name>
+    <message>
+        <source>Arm</source>
+        <translation>机械臂</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>曲线</translation>
+    </message>
+    <message>
+        <source>Arm &amp;camera</source>
+        <translation>机械臂视角(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Front</source>
+        <translation>正视(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Side</source>
+        <translation>侧视(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Top</source>
+        <translation>俯视(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;Iso</source>
+        <translation>等轴(&amp;I)</translation>
+    </message>
+    <message>
+        <source>Fit the arm and the &amp;path</source>
+        <translation>适应机械臂和路径(&amp;P)</translation>
     </message>
 </context>
 <context>
@@ -1783,6 +1880,109 @@ Controller firmware: {firmware}</source>
     <message>
         <source>Fix all like it in the file</source>
         <translation>修复文件中所有同类问题</translation>
+    </message>
+</context>
+<context>
+    <name>PulsePlot</name>
+    <message>
+        <source>Pulses</source>
+        <translation>脉冲</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <source>pulses</source>
+        <translation>脉冲</translation>
+    </message>
+    <message>
+        <source>pulses/s</source>
+        <translation>脉冲/秒</translation>
+    </message>
+    <message>
+        <source>{minutes} min</source>
+        <translation>{minutes} 分钟</translation>
+    </message>
+    <message>
+        <source>How much of the past the plots show</source>
+        <translation>曲线显示多长时间的历史</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <source>Freeze the plots; positions are still recorded</source>
+        <translation>冻结曲线；位置仍在记录</translation>
+    </message>
+    <message>
+        <source>Follow</source>
+        <translation>跟随</translation>
+    </message>
+    <message>
+        <source>Keep the newest samples in view (zooming or panning stops it)</source>
+        <translation>保持最新数据可见（缩放或平移会停止跟随）</translation>
+    </message>
+    <message>
+        <source>CSV…</source>
+        <translation>CSV…</translation>
+    </message>
+    <message>
+        <source>Save the samples of the visible time range as CSV</source>
+        <translation>将可见时间范围内的数据保存为 CSV</translation>
+    </message>
+    <message>
+        <source>PNG…</source>
+        <translation>PNG…</translation>
+    </message>
+    <message>
+        <source>Save the plot as shown as a PNG image</source>
+        <translation>将当前显示的曲线保存为 PNG 图片</translation>
+    </message>
+    <message>
+        <source>Show or hide J{joint}</source>
+        <translation>显示或隐藏 J{joint}</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>继续</translation>
+    </message>
+    <message>
+        <source>Move the mouse over the plot to read the values.</source>
+        <translation>将鼠标移到曲线上读取数值。</translation>
+    </message>
+    <message>
+        <source>{time}  {values} pulses/s</source>
+        <translation>{time}  {values} 脉冲/秒</translation>
+    </message>
+    <message>
+        <source>{time}  {values} pulses</source>
+        <translation>{time}  {values} 脉冲</translation>
+    </message>
+    <message>
+        <source>Export the visible samples</source>
+        <translation>导出可见的数据</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 文件 (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export the plot as an image</source>
+        <translation>将曲线导出为图片</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG 图片 (*.png)</translation>
+    </message>
+    <message>
+        <source>An export is still being written.</source>
+        <translation>上一次导出仍在写入。</translation>
+    </message>
+    <message>
+        <source>Could not save: {reason}</source>
+        <translation>无法保存：{reason}</translation>
     </message>
 </context>
 <context>
