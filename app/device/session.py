@@ -387,10 +387,10 @@ class Session(MotionCommands):
                 missed = self._missed
             else:
                 missed = -1
+            if missed == conventions.STALE_FILE_MODE_POLLS:
+                self._leave_stale_file_mode()  # ahead of this poll's 0x05, which idle mode then answers
             self._poll_outstanding = True
             self._send_query(Origin.POLL)  # under the lock: a poll never slips out after suspend_polling
-        if missed == conventions.STALE_FILE_MODE_POLLS:
-            self._leave_stale_file_mode()
         if missed >= 0:
             self._emit(HealthChanged(self._answered, missed))
             if missed >= conventions.UNANSWERED_POLLS_LIMIT and self._state is SessionState.ONLINE:
@@ -506,10 +506,11 @@ class Session(MotionCommands):
             raise JobFailed(Text("not connected", "未连接"))
         return link
 
-    def ask_mode(self, job: Job, timeout: float = 0.5) -> Mode | None:
+    def ask_mode(self, job: Job, timeout: float = 0.5, *, again: bool = True) -> Mode | None:
         """Send 0x05 and wait for its answer; None when none came (file mode, or no controller).
         Answers to earlier queries still on the line are passed over. Where the answer does not come
-        (one lost on the line leaves one query too many counted), the latest answer seen counts."""
+        (one lost on the line leaves one query too many counted), the latest answer seen counts. On a link
+        where nothing has answered yet, asked once more after 0x10 (`_leave_stale_file_mode`)."""
         link = self.require_link()
         asked = self.log.ask(protocol.control(ControlByte.QUERY), lambda d: link.send(d, Origin.SYSTEM))
         reply = self.wait_for(job, _is_mode_report, asked.mark, timeout, asked.ahead[MODE_QUERY])
@@ -518,21 +519,25 @@ class Session(MotionCommands):
         latest = [m for _, m in self.log.since(asked.mark) if isinstance(m, ModeReport)]
         if latest:
             return latest[-1].mode
-        if self._leave_stale_file_mode():
-            return self.ask_mode(job, timeout)
+        if again and self._leave_stale_file_mode():
+            return self.ask_mode(job, timeout, again=False)
         return None
 
     def _leave_stale_file_mode(self) -> bool:
         """A controller that has not answered one 0x05 on this link may be in file mode, left there by a
         transfer that a lost connection (or a killed application) cut off: 0x05 goes unanswered there and
         only 0x10 takes it out. Sent once a link, and only then; harmless in any other mode (debug mode
-        would have answered; run and homing mode ignore 0x10 before a pause). True where it was sent."""
+        would have answered; run and homing mode ignore 0x10 before a pause). True where 0x10 has gone out on
+        this link (now, or earlier by the poller) and nothing has answered since: a question is worth asking
+        again."""
         with self._lock:
             link = self._link
-            if self._answered or self._left_stale_file_mode or link is None or self._mode is Mode.FILE:
+            if self._answered or link is None or self._mode is Mode.FILE:
                 return False
+            if self._left_stale_file_mode:
+                return True
             self._left_stale_file_mode = True
-        link.send(protocol.control(ControlByte.IDLE), Origin.SYSTEM)
+            link.send(protocol.control(ControlByte.IDLE), Origin.SYSTEM)
         return True
 
     def query(self, name: str, timeout: float = 1.0) -> Job:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Iterator
 
 import pytest
@@ -10,7 +11,7 @@ from session_harness import SimSession, connected_session, wait_until
 
 from app.device import protocol
 from app.device.emergency_stop import EStopPart
-from app.device.events import HealthChanged, JobProgress, MessageReceived, SessionState, StateChanged
+from app.device.events import HealthChanged, JobKind, JobProgress, MessageReceived, SessionState, StateChanged
 from app.device.file_transfer import read_back, upload
 from app.device.jobs import JobCancelled, JobFailed
 from app.device.messages import ErrorReply, Mode, TeachForm
@@ -261,6 +262,38 @@ def test_a_link_cut_in_mid_upload_waits_for_the_controller_to_drop_the_body_befo
         assert wait_until(lambda: session.mode is Mode.IDLE, timeout=10)
         assert controller.mode is Mode.IDLE and controller.slot(Slot.run(1)) is None
         assert session.state is SessionState.ONLINE
+    finally:
+        session.close()
+
+
+def test_a_job_asking_the_mode_after_the_poller_sent_the_0x10_asks_again(tmp_path) -> None:
+    from app.device.jobs import Job
+
+    bench = connected_session(f"sim://?state={tmp_path}&clock=manual&latency=0.01")
+    session, controller = bench.session, bench.controller
+    try:
+        port = session.link.port
+        session.send(b"\x11")
+        assert wait_until(lambda: controller.mode is Mode.FILE)
+        port.cable.unplug()
+        assert wait_until(lambda: session.state is SessionState.LOST)
+        port.cable.replug()
+
+        def reconnected() -> bool:  # the lost link may still be closing its port
+            with contextlib.suppress(JobFailed):
+                session.reconnect().result(10)
+            return session.state is SessionState.ONLINE
+
+        assert wait_until(reconnected, timeout=15)
+        port.cable.set_latency(0.4)  # late answers: the poller's 0x10 goes out before the job's wait ends
+        asked: list[Mode | None] = []
+
+        def ask(job: Job) -> None:
+            asked.append(session.ask_mode(job))
+
+        session.submit(JobKind.QUERY, ask).result(10)
+        assert asked == [Mode.IDLE]
+        assert b"\x10" in bench.events.sent()
     finally:
         session.close()
 

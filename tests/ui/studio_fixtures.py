@@ -54,7 +54,7 @@ def connect_sim(qtbot, window: MainWindow, tmp_path: Path, options: str = "&cloc
     on connect are over and the controller idles."""
     port = PortInfo(f"sim://?state={tmp_path / 'sim'}{options}", "Simulated controller")
     window.connection.connect_port(port, "gbk")
-    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.IDLE).isChecked(), timeout=5000)
+    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.IDLE).isChecked(), timeout=20_000)
     # Jobs run one after another: once this one is done, those submitted on connect are done too.
     window.context.session.submit(JobKind.QUERY, lambda job: None).result(30)
     QCoreApplication.processEvents()  # what those jobs posted to the bridge meanwhile

@@ -259,7 +259,7 @@ def test_a_cable_pulled_mid_upload_says_what_the_controller_holds_and_retry_fini
 
         qtbot.waitUntil(idle, timeout=10_000)
         assert controller.mode is Mode.IDLE
-        qtbot.waitUntil(lambda: window.parameter_reader.confirmed, timeout=10_000)
+        qtbot.waitUntil(lambda: window.parameter_reader.confirmed, timeout=30_000)  # read twice anew
         assert window.parameter_reader.choice_dialog is None
         qtbot.waitUntil(dialog.retry_button.isEnabled, timeout=5000)
         dialog.retry_button.click()

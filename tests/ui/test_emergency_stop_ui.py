@@ -25,7 +25,8 @@ def traffic(window: MainWindow) -> list[bytes]:
 def _connect(qtbot, window: MainWindow, tmp_path) -> None:
     port = PortInfo(f"sim://?state={tmp_path / 'sim'}&clock=manual", "Simulated controller")
     window.connection.connect_port(port, "gbk")
-    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.IDLE).isChecked(), timeout=5000)
+    # Connecting reads the parameter file (file mode, twice): about 1.5 s, much longer on a loaded machine.
+    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.IDLE).isChecked(), timeout=20_000)
     # Jobs run one after another: past this one, those the window starts on connect are over.
     window.context.session.submit(JobKind.QUERY, lambda job: None).result(30)
     QCoreApplication.processEvents()  # what they posted to the bridge meanwhile

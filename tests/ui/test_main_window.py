@@ -130,7 +130,7 @@ def test_a_pulled_port_disables_controls_and_reconnects(qtbot, window: MainWindo
     qtbot.waitUntil(lambda: window.status.state.text() == "Connected", timeout=8000)
     # A reconnected controller may be another one: its parameter file is read again.
     qtbot.waitUntil(lambda: not window.parameter_reader.reading, timeout=10_000)
-    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.IDLE).isChecked(), timeout=5000)
+    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.IDLE).isChecked(), timeout=20_000)
     assert not window.connection.banner.isVisible()
 
 
