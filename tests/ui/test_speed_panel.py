@@ -11,7 +11,7 @@ from motion_fixtures import MotionStudio, enter_debug_mode, open_studio
 
 from app.device.link import Traffic
 from app.ui import settings as keys
-from app.ui.speed_panel import SEND_INTERVAL_S, Confirmation, SpeedPanel, SpeedValues
+from app.ui.speed_panel import SEND_INTERVAL_S, Confirmation, SendThrottle, SpeedPanel, SpeedValues
 
 
 @pytest.fixture
@@ -61,13 +61,11 @@ def test_dragging_sends_at_most_ten_lines_a_second_then_the_final_value_and_a_qu
     during, final = sets[:-1], sets[-1]
     assert final.data == b"P VE=24900\r\n"
     assert 1 <= len(during) <= dragged / SEND_INTERVAL_S + 2
-    # The limit is the panel's: it lets the values go an interval apart (stamped here a thread switch
-    # after its own clock read, hence the slack; without the limit they are under a millisecond apart).
-    # The link writer's times are not evidence: a loaded machine may hold up one line and not the next
-    # (63 ms apart seen in CI).
+    # The count above is the rate limit as a drag sees it (without the limit all 400 values would go).
+    # The gaps are the throttle's own, tested on its clock below: times taken here or by the link writer
+    # are no evidence on a loaded machine, which can stall a thread for a second between the throttle's
+    # clock read and anything that stamps its value (63 ms and 2 ms "gaps" seen).
     let_go = [(when, value) for when, value, final in emitted if not final]
-    gaps = [b[0] - a[0] for a, b in itertools.pairwise(let_go)]
-    assert all(gap >= SEND_INTERVAL_S * 0.5 for gap in gaps), gaps
     # ... and every value it let go reached the wire, in order, nothing else
     assert [t.data for t in during] == [f"P VE={value}\r\n".encode() for _, value in let_go]
     last_set = studio.traffic.lines().index("P VE=24900")
@@ -75,6 +73,23 @@ def test_dragging_sends_at_most_ten_lines_a_second_then_the_final_value_and_a_qu
     assert studio.controller.machine.settings.ve == 24_900
     assert panel.confirmed.ve == 24_900
     assert control.confirmation.text() == "✔ confirmed"
+
+
+def test_the_throttle_lets_values_go_an_interval_apart_by_its_clock_and_never_loses_the_last(qtbot) -> None:
+    now = [0.0]
+    sent: list[tuple[float, int]] = []
+    throttle = SendThrottle(lambda v: sent.append((now[0], v)), 0.1, clock=lambda: now[0])
+    for step in range(40):  # a drag: a value every 10 ms, the event loop running now and then
+        now[0] += 0.01
+        throttle.offer(step)
+        if step % 7 == 6:
+            now[0] += 0.2  # by the time the event loop runs the timer, its deadline has passed
+            qtbot.waitUntil(lambda: not throttle._timer.isActive(), timeout=2000)
+    now[0] += 0.2
+    qtbot.waitUntil(lambda: bool(sent) and sent[-1][1] == 39, timeout=2000)  # the drag's last value goes
+    times = [t for t, _ in sent]
+    assert all(b - a >= 0.1 for a, b in itertools.pairwise(times)), times
+    assert 2 <= len(sent) < 40 and [v for _, v in sent] == sorted(v for _, v in sent)
 
 
 def test_joint_speed_is_shown_for_the_fastest_joint(qtbot, studio) -> None:
