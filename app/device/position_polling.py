@@ -53,6 +53,13 @@ class PositionPolling:
             if self._moved_at is None:
                 self._moved_at = self._wall()
 
+    def request(self) -> None:
+        """Positions wanted now (a panel that needs a current one): polled until they stand still, as after
+        a motion command, without taking the arm for moving."""
+        with self._lock:
+            self._moving = True
+            self._changed_at = self._clock()
+
     def mode_seen(self, mode: Mode | None) -> None:
         with self._lock:
             if mode is self._mode:

@@ -436,6 +436,11 @@ class Session(MotionCommands):
         the polling that any motion command starts until the arm stands still (position_polling.py)."""
         self._position_polling.requested = on
 
+    def request_positions(self) -> None:
+        """Positions polled now, in debug mode, until they have stood still for a second (the jog pad's
+        need before a jog): no standing request, so polling ends when nothing moves."""
+        self._position_polling.request()
+
     @property
     def polling_positions(self) -> bool:
         """Whether `P=J#` rounds go out now."""

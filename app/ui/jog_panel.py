@@ -91,7 +91,7 @@ class JogPanel(QWidget):
             app.focusChanged.connect(self._on_focus_changed)
             app.applicationStateChanged.connect(self._on_application_state)
         # The guard needs a current position before any jog: positions are polled in debug mode.
-        self._session.poll_positions(True)
+        self._session.request_positions()
         self._update_available()
 
     # --- public ---------------------------------------------------------------------------------
@@ -148,7 +148,7 @@ class JogPanel(QWidget):
             self.hold.stop(StopReason.MODE_CHANGED)
             self._forget_motion()
         elif self._mode is not Mode.DEBUG:
-            self._session.poll_positions(True)
+            self._session.request_positions()
         self._mode = mode
         self._update_available()
 
@@ -240,7 +240,7 @@ class JogPanel(QWidget):
             self._session.cartesian_jog(key.target, direction)
         self._targets.clear()
         self._previous = degrees
-        self._session.poll_positions(True)
+        self._session.request_positions()
         self.pad.show_message(self.tr("Jogging {line}…").format(line=key.wire_name))
         return True
 
@@ -356,7 +356,7 @@ class JogPanel(QWidget):
     def _expect(self, targets: Mapping[int, float]) -> None:
         self._targets.update(targets)
         self._targets_sent_at = time.monotonic()
-        self._session.poll_positions(True)
+        self._session.request_positions()
 
     # --- swings and stop ------------------------------------------------------------------------
     @Slot(int, bool)

@@ -121,6 +121,17 @@ def test_the_request_keeps_polling_at_rest(sim) -> None:
     assert wait_until(lambda: not session.polling_positions)
 
 
+def test_a_request_for_positions_polls_until_they_stand_still_then_stops(sim) -> None:
+    session = sim.session
+    session.set_mode(Mode.DEBUG).result(5)
+    assert wait_until(lambda: not session.polling_positions, timeout=5)
+    mark = len(sim.events.traffic_out())
+    session.request_positions()  # what the jog pad asks before a jog
+    assert wait_until(lambda: POSITION_QUERY in _sent_since(sim, mark))
+    assert wait_until(lambda: not session.polling_positions, timeout=5)  # nothing moved for a second
+    assert session.positions.complete
+
+
 def test_run_mode_is_polled_only_where_the_setting_says_the_controller_answers(sim, tmp_path) -> None:
     sim.session.set_mode(Mode.RUN).result(5)
     assert _no_position_polls_over_mode_polls(sim)  # the default: not into a running program

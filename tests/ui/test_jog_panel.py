@@ -327,3 +327,9 @@ def test_settings_keep_the_jog_mode_step_and_keyboard(qtbot, tmp_path) -> None:
         assert again.pad.keyboard_enabled
     finally:
         bench.close()
+
+
+def test_the_pads_positions_are_polled_until_the_arm_stands_still_not_for_ever(qtbot, studio) -> None:
+    _panel(qtbot, studio)  # in debug mode: it asked for the positions it guards jogs with, and has them
+    assert studio.session.positions.complete
+    qtbot.waitUntil(lambda: not studio.session.polling_positions, timeout=5000)  # a second of stillness
