@@ -7,7 +7,7 @@ from importlib.resources import as_file
 from pathlib import Path
 from urllib.parse import quote
 
-from PySide6.QtCore import QCoreApplication, QLocale, Qt, QTranslator
+from PySide6.QtCore import QCoreApplication, QLocale, QSettings, Qt, QTranslator
 from PySide6.QtWidgets import QApplication, QMessageBox
 
 from app import __version__
@@ -48,9 +48,17 @@ def install_translator(app: QApplication, lang: str | None) -> QTranslator | Non
     return translator
 
 
+def wants_software_opengl() -> bool:
+    """The technician chose Qt's software OpenGL for the 3D view (it takes effect only before the
+    QApplication exists, hence read from the store directly)."""
+    return Settings(QSettings(ORGANISATION, APP_NAME)).get(keys.SOFTWARE_OPENGL)
+
+
 def create_application(argv: list[str]) -> QApplication:
     # Several GL views in one process need shared contexts, set before the QApplication exists.
     QCoreApplication.setAttribute(Qt.ApplicationAttribute.AA_ShareOpenGLContexts)
+    if QApplication.instance() is None and wants_software_opengl():
+        QCoreApplication.setAttribute(Qt.ApplicationAttribute.AA_UseSoftwareOpenGL)
     app = QApplication.instance() or QApplication(argv)
     app.setApplicationName(APP_NAME)
     app.setOrganizationName(ORGANISATION)

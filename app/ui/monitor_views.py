@@ -11,6 +11,7 @@ from PySide6.QtCore import QObject, Qt, QTimer, Slot
 from PySide6.QtWidgets import QDockWidget, QMenu, QVBoxLayout, QWidget
 
 from app.editor.path_preview import PathPreview
+from app.ui import settings as keys
 from app.ui.context import StudioContext
 from app.ui.layouts import scrolling
 from app.widgets.arm_view import ArmView, CameraPreset
@@ -120,6 +121,7 @@ class MonitorViews(QObject):
         self.arm_dock.visibilityChanged.connect(self.preview.set_active)
         context.robot.changed.connect(self._share_parameters)
         window.documents.current_changed.connect(self._follow_document)
+        self.arm_view.software_renderer_wanted.connect(self._use_software_opengl)
         self.camera_menu = self._camera_menu()
         self._share_parameters()
         self._follow_document(None)
@@ -159,6 +161,12 @@ class MonitorViews(QObject):
         self.arm_view.fit()
 
     @Slot()
+    @Slot()
+    def _use_software_opengl(self) -> None:
+        self._window.context.settings.set(keys.SOFTWARE_OPENGL, True)
+        self.arm_view.software_button.setEnabled(False)
+        self.arm_view.software_button.setText(self.tr("The software renderer is used from the next start"))
+
     def _share_parameters(self) -> None:
         params = self._window.context.robot.parameters
         self.plot.set_limits(limits_in_pulses(params))

@@ -32,6 +32,9 @@ LAYOUT_STATES: dict[str, Setting[bytes]] = {
     name: Setting(f"window/layouts/{name}", b"", raw_bytes=True)
     for name in ("jog_and_teach", "program", "monitor")
 }
+# Qt's software OpenGL (opengl32sw.dll, shipped with PySide6) for the 3D view, from the next start: where the
+# PC's driver gives no usable OpenGL (a remote desktop session, an old Intel driver).
+SOFTWARE_OPENGL: Setting[bool] = Setting("view/software_opengl", False)
 JOG_MODE: Setting[str] = Setting("jog/mode", "step")  # JogMode value
 JOG_STEP: Setting[float] = Setting("jog/step", 1.0)
 KEYBOARD_JOG: Setting[bool] = Setting("jog/keyboard", False)

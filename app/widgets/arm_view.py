@@ -124,6 +124,7 @@ class ArmView(QWidget):
     says why (`gl_available` False) and every method still accepts its calls."""
 
     point_clicked = Signal(int)
+    software_renderer_wanted = Signal()  # where OpenGL failed: the technician asks for Qt's software one
 
     def __init__(self, parent: QWidget | None = None, frame_interval_ms: int = FRAME_INTERVAL_MS) -> None:
         super().__init__(parent)
@@ -399,7 +400,7 @@ class ArmView(QWidget):
 
     def _show_unavailable(self, problem: str) -> None:
         text = self.tr(
-            "3D view unavailable: OpenGL {problem} (try the software renderer: set QT_OPENGL=software)"
+            "3D view unavailable: OpenGL {problem}"
         )
         label = QLabel(text.format(problem=problem), self)
         label.setWordWrap(True)
@@ -408,6 +409,11 @@ class ArmView(QWidget):
         label.setMinimumSize(160, 60)
         self._layout.addWidget(label)
         self._label = label
+        # Qt's own software renderer is the fallback to try first; it can be chosen only for the next start.
+        self.software_button = QToolButton(self)
+        self.software_button.setText(self.tr("Use the software renderer from the next start"))
+        self.software_button.clicked.connect(self.software_renderer_wanted)
+        self._layout.addWidget(self.software_button, 0, Qt.AlignmentFlag.AlignHCenter)
 
     @Slot(str)
     def _on_failed(self, problem: str) -> None:

@@ -128,3 +128,35 @@ def test_the_view_menu_turns_the_arm_camera_and_brings_the_arm_in_front(qtbot, w
     if scene is None:
         pytest.skip("no OpenGL on this display")
     assert (scene.opts["azimuth"], scene.opts["elevation"]) == (-90.0, 90.0)
+
+
+def test_asking_for_the_software_renderer_is_kept_for_the_next_start(qtbot, tmp_path, monkeypatch) -> None:
+    from PySide6.QtCore import QSettings
+
+    from app.ui import application
+    from app.ui import settings as keys
+    from app.ui.settings import Settings
+    from app.widgets import arm_view
+
+    def no_gl(holder):
+        raise RuntimeError("no GL here")
+
+    monkeypatch.setattr(arm_view, "create_gl_view", no_gl)
+    monkeypatch.setattr(arm_view, "opengl_problem", lambda: None)
+    window = open_window(qtbot, tmp_path)
+    try:
+        view = window.monitor.arm_view
+        assert not view.gl_available
+        view.software_button.click()
+        assert window.context.settings.get(keys.SOFTWARE_OPENGL) is True
+        assert not view.software_button.isEnabled()
+        store = Settings(QSettings(str(tmp_path / "next.ini"), QSettings.Format.IniFormat))
+        store.set(keys.SOFTWARE_OPENGL, True)
+        monkeypatch.setattr(
+            application,
+            "QSettings",
+            lambda *_: QSettings(str(tmp_path / "next.ini"), QSettings.Format.IniFormat),
+        )
+        assert application.wants_software_opengl()  # read before the next QApplication exists
+    finally:
+        close_window(window)

@@ -226,7 +226,11 @@ def test_without_opengl_the_view_says_so_and_takes_every_call(qtbot, monkeypatch
     assert widget.gl_widget is None
     text = widget.unavailable_text
     assert text.startswith("3D view unavailable: OpenGL no GL here")
-    assert "QT_OPENGL=software" in text
+    # Qt's software renderer, the fallback to try first, is offered for the next start
+    wanted: list[bool] = []
+    widget.software_renderer_wanted.connect(lambda: wanted.append(True))
+    widget.software_button.click()
+    assert wanted == [True]
     widget.set_kinematics(KIN, PARAMS)
     widget.set_joints((0.0, 85.0, -90.0, 0.0, -90.0, 0.0))
     widget.set_ghost(POWER_ON)

@@ -66,8 +66,12 @@
         <translation>使机械臂和路径全部可见</translation>
     </message>
     <message>
-        <source>3D view unavailable: OpenGL {problem} (try the software renderer: set QT_OPENGL=software)</source>
-        <translation>3D 视图不可用：OpenGL {problem}（可尝试软件渲染：设置 QT_OPENGL=software）</translation>
+        <source>3D view unavailable: OpenGL {problem}</source>
+        <translation>3D 视图不可用：OpenGL {problem}</translation>
+    </message>
+    <message>
+        <source>Use the software renderer from the next start</source>
+        <translation>下次启动时使用软件渲染</translation>
     </message>
 </context>
 <context>
@@ -1410,6 +1414,10 @@ Controller firmware: {firmware}</source>
     <message>
         <source>Fit the arm and the &amp;path</source>
         <translation>适应机械臂和路径(&amp;P)</translation>
+    </message>
+    <message>
+        <source>The software renderer is used from the next start</source>
+        <translation>下次启动时将使用软件渲染</translation>
     </message>
 </context>
 <context>
