@@ -11,6 +11,7 @@ from PySide6.QtGui import QMatrix4x4
 
 from app.widgets import arm_colours as colours
 from app.widgets.arm_meshes import ArmShape, triad_lines
+from app.widgets.arm_solids import SolidsItem
 
 _SHADER_NAME = "robotanno_headlight"
 
@@ -57,40 +58,22 @@ def matrix(frame: np.ndarray) -> QMatrix4x4:
     return QMatrix4x4(*frame.ravel().tolist())
 
 
-def _mesh(triangles: np.ndarray, rgba: np.ndarray | None, ghost: bool) -> gl.GLMeshItem:
-    """A flat-shaded mesh: `rgba` per corner (n, 3, 4), or None for the ghost's one colour."""
-    item = gl.GLMeshItem(
-        vertexes=triangles,
-        vertexColors=rgba,
-        color=colours.GHOST,
-        smooth=False,
-        shader=headlight_shader(),
-        glOptions="translucent" if ghost else "opaque",
-    )
-    if ghost:
-        item.setDepthValue(10)  # after the opaque items, so they show through it
-    return item
-
-
 def _corners(count: int, colour: colours.Rgba) -> np.ndarray:
     return np.broadcast_to(np.asarray(colour, dtype=np.float32), (count, 3, 4))
 
 
 class ArmFigure:
-    """The live arm: one mesh per frame (the link hanging in it with the housing of the joint that turns it),
-    moved by its transform on every `place`; the joint axes and the TCP triad as one line item.
-    `set_joint_colour` tints a joint's housing."""
+    """The live arm: one solids item whose part k is the link hanging in frame k with the housing of the joint
+    that turns it, each part drawn in its frame on every `place` (one upload at build, none per pose); the
+    joint axes and the TCP triad as one line item. `set_joint_colour` tints a joint's housing."""
 
     def __init__(self, view: gl.GLViewWidget, shape: ArmShape) -> None:
         self._view = view
         self._shape = shape
-        self._meshes: list[gl.GLMeshItem] = []
         self._joint_colours: list[colours.Rgba] = [colours.JOINT_COLOURS[colours.LimitState.FREE]] * len(
             shape.housings
         )
-        for k in range(len(shape.links)):
-            triangles, rgba = self._piece(k)
-            self._meshes.append(_mesh(triangles, rgba, ghost=False))
+        self._solids = SolidsItem([self._piece(k) for k in range(len(shape.links))], headlight_shader())
         axis_points = np.concatenate(shape.axes)
         triad_points, triad_rgba = triad_lines(shape.triad)
         self._line_points = (axis_points, triad_points)
@@ -98,7 +81,7 @@ class ArmFigure:
             [np.tile(np.asarray(colours.AXIS_LINE, np.float32), (len(axis_points), 1)), triad_rgba]
         )
         self._lines = gl.GLLinePlotItem(pos=np.zeros((len(rgba), 3)), color=rgba, width=1.5, mode="lines")
-        self.items: list[gl.GLGraphicsItem.GLGraphicsItem] = [*self._meshes, self._lines]
+        self.items: list[gl.GLGraphicsItem.GLGraphicsItem] = [self._solids, self._lines]
         for item in self.items:
             view.addItem(item)
 
@@ -115,9 +98,8 @@ class ArmFigure:
         return triangles, rgba
 
     def place(self, frames: Sequence[np.ndarray]) -> None:
-        """Base, J1…J6, TCP frames: the mesh of frame k rides on it."""
-        for k, item in enumerate(self._meshes):
-            item.setTransform(matrix(frames[k]))
+        """Base, J1…J6, TCP frames: part k rides on frame k."""
+        self._solids.set_frames(frames)
         axis_points, triad_points = self._line_points
         placed = [
             _transformed(axis_points[2 * j : 2 * j + 2], frames[j + 1]) for j in range(len(axis_points) // 2)
@@ -129,8 +111,7 @@ class ArmFigure:
         if self._joint_colours[joint_index] == colour:
             return
         self._joint_colours[joint_index] = colour
-        triangles, rgba = self._piece(joint_index + 1)
-        self._meshes[joint_index + 1].setMeshData(vertexes=triangles, vertexColors=rgba)
+        self._solids.set_colours(joint_index + 1, self._piece(joint_index + 1)[1])
 
     def remove(self) -> None:
         for item in self.items:
@@ -139,14 +120,18 @@ class ArmFigure:
 
 
 class GhostFigure:
-    """The translucent arm at a target: one mesh in base coordinates, recomputed when the target changes
-    (rarely), so that it costs one item to draw."""
+    """The translucent arm at a target: the live arm's parts in one colour, in one solids item placed
+    when the target changes."""
 
     def __init__(self, view: gl.GLViewWidget, shape: ArmShape) -> None:
         self._view = view
-        self._pieces = [*shape.links]
-        self._housings = shape.housings
-        self._mesh = _mesh(np.zeros((1, 3, 3), dtype=np.float32), None, ghost=True)
+        parts = [
+            np.concatenate([link, shape.housings[k - 1]]) if k else link for k, link in enumerate(shape.links)
+        ]
+        self._mesh = SolidsItem(
+            [(part, _corners(len(part), colours.GHOST)) for part in parts], headlight_shader(), "translucent"
+        )
+        self._mesh.setDepthValue(10)  # after the opaque items, so they show through it
         self._mesh.setVisible(False)
         self.items = [self._mesh]
         view.addItem(self._mesh)
@@ -155,9 +140,7 @@ class GhostFigure:
         if frames is None:
             self._mesh.setVisible(False)
             return
-        parts = [_transformed(link, frames[k]) for k, link in enumerate(self._pieces)]
-        parts += [_transformed(housing, frames[j + 1]) for j, housing in enumerate(self._housings)]
-        self._mesh.setMeshData(vertexes=np.concatenate(parts).astype(np.float32), color=colours.GHOST)
+        self._mesh.set_frames(frames)
         self._mesh.setVisible(True)
 
     def remove(self) -> None:
