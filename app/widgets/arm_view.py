@@ -32,7 +32,7 @@ CLICK_SLOP_PX = 4.0  # a press that moves further than this is a drag (orbit, pa
 _MAX_GLIDE_S = 0.25  # a new position is reached within this, or within the time since the previous one
 _MIN_GLIDE_S = 0.03
 _FOV_DEG = 45.0
-_PATH_WIDTHS = {LineStyle.DASHED: 1.0, LineStyle.SOLID: 2.0, LineStyle.ARC: 2.0, LineStyle.UNREACHABLE: 2.0}
+_PATH_WIDTH = 1.5  # every style in one line item (told apart by colour and dashes): one draw, not four
 _PATH_COLOURS = {
     LineStyle.DASHED: colours.PATH_DASHED,
     LineStyle.SOLID: colours.PATH_SOLID,
@@ -143,7 +143,7 @@ class ArmView(QWidget):
         self._path = PathGeometry()
         self._arm: ArmFigure | None = None
         self._ghost: GhostFigure | None = None
-        self._path_lines: dict[LineStyle, gl.GLLinePlotItem] = {}
+        self._path_lines: gl.GLLinePlotItem | None = None
         self._targets: gl.GLScatterPlotItem | None = None
         self._timer = QTimer(self)
         self._timer.setInterval(frame_interval_ms)
@@ -285,13 +285,17 @@ class ArmView(QWidget):
         self._path = path_geometry(segments)
         if self._gl is None:
             return
-        for style, item in self._path_lines.items():
-            pieces = self._path.pieces.get(style)
-            if pieces is None or not len(pieces):
-                item.setVisible(False)
+        if self._path_lines is not None:
+            styled = [(style, p) for style, p in self._path.pieces.items() if p is not None and len(p)]
+            if styled:
+                points = np.concatenate([p for _, p in styled]).astype(np.float32)
+                rgba = np.concatenate(
+                    [np.tile(np.asarray(_PATH_COLOURS[s], np.float32), (len(p), 1)) for s, p in styled]
+                )
+                self._path_lines.setData(pos=points, color=rgba)
+                self._path_lines.setVisible(True)
             else:
-                item.setData(pos=pieces.astype(np.float32))
-                item.setVisible(True)
+                self._path_lines.setVisible(False)
         if self._targets is not None:
             if len(self._path.targets):
                 rgba = np.array(
@@ -355,14 +359,11 @@ class ArmView(QWidget):
         points, rgba = triad_lines(100.0)
         self._base_triad = gl.GLLinePlotItem(pos=points, color=rgba, width=2.0, mode="lines")
         view.addItem(self._base_triad)
-        for style in LineStyle:
-            item = gl.GLLinePlotItem(
-                pos=np.zeros((2, 3), dtype=np.float32), color=_PATH_COLOURS[style], width=_PATH_WIDTHS[style],
-                mode="lines",
-            )  # fmt: skip
-            item.setVisible(False)
-            view.addItem(item)
-            self._path_lines[style] = item
+        self._path_lines = gl.GLLinePlotItem(
+            pos=np.zeros((2, 3), dtype=np.float32), color=colours.PATH_SOLID, width=_PATH_WIDTH, mode="lines"
+        )
+        self._path_lines.setVisible(False)
+        view.addItem(self._path_lines)
         self._targets = gl.GLScatterPlotItem(pos=np.zeros((1, 3), dtype=np.float32), size=9.0, pxMode=True)
         self._targets.setGLOptions("translucent")
         self._targets.setDepthValue(20)  # over the arm's ghost
@@ -426,7 +427,7 @@ class ArmView(QWidget):
             return
         self._timer.stop()
         self._arm = self._ghost = self._targets = None
-        self._path_lines = {}
+        self._path_lines = None
         for widget in (container, self._toolbar):
             # Hidden, not deleted: the container goes with the view, as it does where OpenGL works.
             self._layout.removeWidget(widget)
