@@ -256,6 +256,9 @@ class ArmView(QWidget):
         if len(target) != JOINTS:
             raise ValueError(f"{JOINTS} joint angles, not {len(target)}")
         now = time.monotonic()
+        if target == self._target and not self._timer.isActive() and tuple(self._displayed) == target:
+            self._last_set = now  # the arm stands still (a poll's repeat): nothing to redraw
+            return
         self._target = target
         if animate and self._gl is not None and self._kin is not None:
             self._glide_from = self._displayed.copy()
@@ -352,9 +355,10 @@ class ArmView(QWidget):
         self._container = container
         view.clicked.connect(self._on_click)
         view.failed.connect(self._on_failed)
-        self._grid = gl.GLGridItem(
-            color=QColor.fromRgbF(*colours.GRID), antialias=False
-        )  # smooth lines: slow in Mesa
+        # Opaque, in the colour the translucent grid has over the background: no blending (cheaper in Mesa);
+        # no smooth lines (slow there).
+        grid_colour = QColor.fromRgbF(*_opaque(colours.GRID))
+        self._grid = gl.GLGridItem(color=grid_colour, antialias=False, glOptions="opaque")
         view.addItem(self._grid)
         points, rgba = triad_lines(100.0)
         self._base_triad = gl.GLLinePlotItem(pos=points, color=rgba, width=2.0, mode="lines")
@@ -495,6 +499,13 @@ class ArmView(QWidget):
         nearest = int(np.argmin(distances))
         if distances[nearest] <= PICK_RADIUS_PX:
             self.point_clicked.emit(lines[nearest])
+
+
+def _opaque(colour: colours.Rgba) -> colours.Rgba:
+    """A translucent colour as it shows over the background."""
+    alpha = colour[3]
+    r, g, b = (alpha * c + (1 - alpha) * bg for c, bg in zip(colour[:3], colours.BACKGROUND[:3], strict=True))
+    return (r, g, b, 1.0)
 
 
 def _round_spacing(value: float) -> float:
