@@ -14,7 +14,16 @@ import pyqtgraph.opengl as gl
 from OpenGL import GL
 from pyqtgraph.opengl.GLViewWidget import GLViewMixin
 from PySide6.QtCore import QPointF, Qt, QTimer, Signal, Slot
-from PySide6.QtGui import QColor, QImage, QMouseEvent, QOffscreenSurface, QOpenGLContext, QVector3D, QWindow
+from PySide6.QtGui import (
+    QColor,
+    QImage,
+    QMouseEvent,
+    QOffscreenSurface,
+    QOpenGLContext,
+    QSurfaceFormat,
+    QVector3D,
+    QWindow,
+)
 from PySide6.QtOpenGL import QOpenGLWindow
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QSizePolicy, QToolButton, QVBoxLayout, QWidget
 
@@ -82,6 +91,12 @@ class GLArmScene(GLViewMixin, QOpenGLWindow):
 
     def __init__(self, parent: QWindow | None = None) -> None:
         super().__init__(QOpenGLWindow.UpdateBehavior.NoPartialUpdate, parent)
+        # A depth buffer (the default format asks for none, and Xvfb's GLX gives none: solids drawn in the
+        # order of their triangles), and no multisampling (costly in software rendering).
+        surface = QSurfaceFormat.defaultFormat()
+        surface.setDepthBufferSize(24)
+        surface.setSamples(0)
+        self.setFormat(surface)
         self._press: QPointF | None = None
         self.failure: str | None = None
 
