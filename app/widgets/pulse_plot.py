@@ -24,7 +24,9 @@ from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
     QFileDialog,
+    QGraphicsItem,
     QGraphicsScene,
+    QGraphicsView,
     QHBoxLayout,
     QLabel,
     QPushButton,
@@ -41,6 +43,7 @@ from app.widgets.pulse_series import (
     JOINT_COUNT,
     PulseSource,
     around_range,
+    column_spans,
     hold_gaps,
     in_range,
     nearest,
@@ -70,6 +73,30 @@ def limits_in_pulses(params: RobotParameters) -> list[tuple[int, int]]:
         )
         for j in range(1, JOINT_COUNT + 1)
     ]
+
+
+class _PulseCurve(pg.PlotCurveItem):
+    """A curve told its data bounds with its points: pyqtgraph's own nanmin/nanmax per curve and axis,
+    at every redraw, took about a fifth of the frame (tests/benchmarks/bench_plot.py)."""
+
+    _known: tuple[tuple[float, float], tuple[float, float]] | None = None
+
+    def set_points(
+        self, x: np.ndarray, y: np.ndarray, y_bounds: tuple[float, float] | None, finite: bool
+    ) -> None:
+        """`y_bounds`: y's lowest and highest number (None: let pyqtgraph find them); `finite`: y has no NaN."""
+        self._known = ((float(x[0]), float(x[-1])), y_bounds) if len(x) and y_bounds is not None else None
+        if finite:
+            self.setData(x, y, connect="all", skipFiniteCheck=True)
+        else:  # a joint not reported yet: its line starts at its first reading
+            self.setData(x, y, connect="finite", skipFiniteCheck=False)
+
+    def dataBounds(
+        self, ax: int, frac: float = 1.0, orthoRange: object = None
+    ) -> tuple[float | None, float | None]:
+        if self._known is not None and frac >= 1.0 and orthoRange is None and ax in (0, 1):
+            return self._known[ax]
+        return super().dataBounds(ax, frac, orthoRange)
 
 
 def _swatch(colour: str) -> QIcon:
@@ -125,7 +152,7 @@ class PulsePlot(QWidget):
         ink = palette.color(QPalette.ColorRole.Text)
 
         self._plots: dict[PlotView, pg.PlotWidget] = {}
-        self._curves: dict[PlotView, list[pg.PlotDataItem]] = {}
+        self._curves: dict[PlotView, list[_PulseCurve]] = {}
         self._cursor_lines: dict[PlotView, pg.InfiniteLine] = {}
         self.tabs = QTabWidget(self)
         self.tabs.setDocumentMode(True)
@@ -141,6 +168,9 @@ class PulsePlot(QWidget):
                 axis = item.getAxis(side)
                 axis.setPen(ink)
                 axis.setTextPen(ink)
+                # Painted again (ticks, labels, grid) only when its range changes, not at every redraw of
+                # the curves under it: a pixmap blit in between.
+                axis.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
             item.setLabel("left", units[view])
             item.showGrid(x=True, y=True, alpha=0.25)
             item.setMenuEnabled(False)
@@ -154,7 +184,7 @@ class PulsePlot(QWidget):
             # six joints at once: a fifth of the time PlotDataItem's clipToView and peak downsampling took
             # per curve (measured in tests/benchmarks/bench_plot.py).
             self._curves[view] = [
-                pg.PlotCurveItem(pen=pg.mkPen(colour, width=1), skipFiniteCheck=True, name=f"J{j}")
+                _PulseCurve(pen=pg.mkPen(colour, width=1), skipFiniteCheck=True, name=f"J{j}")
                 for j, colour in enumerate(JOINT_COLOURS, start=1)
             ]
             for curve in self._curves[view]:
@@ -167,6 +197,9 @@ class PulsePlot(QWidget):
             self._cursor_lines[view] = line
             # Every curve changes its shape at each redraw: a scene index only costs time here.
             widget.scene().setItemIndexMethod(QGraphicsScene.ItemIndexMethod.NoIndex)
+            # Every item sets its own painter state; the curves are drawn without antialiasing.
+            widget.setOptimizationFlag(QGraphicsView.OptimizationFlag.DontSavePainterState, True)
+            widget.setOptimizationFlag(QGraphicsView.OptimizationFlag.DontAdjustForAntialiasing, True)
             widget.scene().sigMouseMoved.connect(self._on_mouse_moved)
             self._plots[view] = widget
             self.tabs.addTab(widget, titles[view])
@@ -336,7 +369,7 @@ class PulsePlot(QWidget):
     def plot_widget(self, view: PlotView) -> pg.PlotWidget:
         return self._plots[view]
 
-    def curve(self, view: PlotView, joint: int) -> pg.PlotDataItem:
+    def curve(self, view: PlotView, joint: int) -> pg.PlotCurveItem:
         return self._curves[view][joint - 1]
 
     def shown_samples(self) -> tuple[np.ndarray, np.ndarray]:
@@ -375,16 +408,17 @@ class PulsePlot(QWidget):
         if self._paused:
             self._draw_stale()
             return
-        changed = False
+        fresh = False  # a new history or window: both ranges refitted now
         if self._history is not None:
             times, pulses = self._history.window(self._window_s)
             key = (len(times), float(times[-1]) if len(times) else 0.0)
             if key != self._shown_key:
+                fresh = self._shown_key is None
                 self._shown_key = key
                 self._take(np.asarray(times, dtype=np.float64), np.asarray(pulses))
-                changed = True
-        # The range first: the curves are then cut to the range they are shown in once.
-        self._follow(force=changed)
+        # The range first: the curves are then cut to the range they are shown in once. A new sample
+        # moves the ranges only as `_follow` says: a refit at every sample re-laid the value axis out.
+        self._follow(force=fresh)
         self._draw_stale()
 
     def _show(self, times: np.ndarray, pulses: np.ndarray) -> None:
@@ -410,13 +444,15 @@ class PulsePlot(QWidget):
             times, values = hold_gaps(times, values)
         times, values = peak_decimate(times, values, max(int(box.width()), 1))
         x = times + self.wall_offset
-        gaps = np.isnan(values).any(axis=0) if len(values) else np.zeros(JOINT_COUNT, dtype=bool)
+        if len(values):
+            lows, highs = column_spans(values)  # NaN: a joint never reported in the range
+            gaps = np.isnan(values).any(axis=0)
         for j, curve in enumerate(self._curves[view]):
-            y = values[:, j] if len(values) else np.empty(0)
-            if gaps[j]:  # a joint not reported yet: its line starts at its first reading
-                curve.setData(x, y, connect="finite", skipFiniteCheck=False)
-            else:
-                curve.setData(x, y, connect="all", skipFiniteCheck=True)
+            if not len(values):
+                curve.set_points(x, np.empty(0), None, finite=True)
+                continue
+            bounds = None if np.isnan(lows[j]) else (float(lows[j]), float(highs[j]))
+            curve.set_points(x, values[:, j], bounds, finite=not gaps[j])
 
     def _samples(self, view: PlotView) -> tuple[np.ndarray, np.ndarray]:
         """The samples a view shows: the pulses, or the speeds derived from them."""
@@ -460,10 +496,11 @@ class PulsePlot(QWidget):
         _, visible = in_range(times, values, x_range[0] - self.wall_offset, x_range[1] - self.wall_offset)
         if not shown or not len(visible):
             return None
-        columns = visible[:, shown]
-        if np.isnan(columns).all():
+        lows, highs = column_spans(visible)  # NaN: a joint not reported in the range
+        lows, highs = lows[shown], highs[shown]
+        if np.isnan(lows).all():
             return None
-        return float(np.nanmin(columns)), float(np.nanmax(columns))
+        return float(np.fmin.reduce(lows)), float(np.fmax.reduce(highs))
 
     # --- the cursor -------------------------------------------------------------------------------------
     @Slot(object)

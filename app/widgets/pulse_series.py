@@ -37,8 +37,10 @@ def hold_gaps(times: np.ndarray, pulses: np.ndarray) -> tuple[np.ndarray, np.nda
     rather than drifting along a straight line across the gap."""
     if len(times) < 3:
         return times, pulses
-    step = usual_interval(times)
     dt = np.diff(times)
+    if not (dt > MIN_GAP_S).any():  # no gap can be shorter: the median is not needed
+        return times, pulses
+    step = float(np.median(dt))
     ends = np.nonzero(dt > max(MIN_GAP_S, GAP_FACTOR * step))[0] + 1  # the indices of the samples after
     if len(ends) == 0:
         return times, pulses
@@ -62,6 +64,14 @@ def around_range(
     start = max(int(np.searchsorted(times, low, side="left")) - 1, 0)
     stop = min(int(np.searchsorted(times, high, side="right")) + 1, len(times))
     return times[start:stop], values[start:stop]
+
+
+def column_spans(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each column's lowest and highest number (NaN where a column has none), without a warning. Reduced
+    along rows of a transposed copy: numpy's reduce down the columns of an (N, 6) array took seven times
+    as long."""
+    rows = np.ascontiguousarray(values.T, dtype=np.float64)
+    return np.fmin.reduce(rows, axis=1), np.fmax.reduce(rows, axis=1)
 
 
 def peak_decimate(times: np.ndarray, values: np.ndarray, bins: int) -> tuple[np.ndarray, np.ndarray]:
