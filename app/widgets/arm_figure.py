@@ -65,9 +65,10 @@ def _corners(count: int, colour: colours.Rgba) -> np.ndarray:
 class ArmFigure:
     """The live arm: one solids item whose part k is the link hanging in frame k with the housing of the joint
     that turns it, each part drawn in its frame on every `place` (one upload at build, none per pose); the
-    joint axes and the TCP triad as one line item. `set_joint_colour` tints a joint's housing."""
+    joint axes, the TCP triad and the base triad (`base_triad` mm long, 0 for none) as one line item.
+    `set_joint_colour` tints a joint's housing."""
 
-    def __init__(self, view: gl.GLViewWidget, shape: ArmShape) -> None:
+    def __init__(self, view: gl.GLViewWidget, shape: ArmShape, base_triad: float = 0.0) -> None:
         self._view = view
         self._shape = shape
         self._joint_colours: list[colours.Rgba] = [colours.JOINT_COLOURS[colours.LimitState.FREE]] * len(
@@ -76,9 +77,12 @@ class ArmFigure:
         self._solids = SolidsItem([self._piece(k) for k in range(len(shape.links))], headlight_shader())
         axis_points = np.concatenate(shape.axes)
         triad_points, triad_rgba = triad_lines(shape.triad)
-        self._line_points = (axis_points, triad_points)
+        base_points, base_rgba = (
+            triad_lines(base_triad) if base_triad > 0 else (np.zeros((0, 3)), np.zeros((0, 4)))
+        )
+        self._line_points = (axis_points, triad_points, base_points.astype(np.float32))
         rgba = np.concatenate(
-            [np.tile(np.asarray(colours.AXIS_LINE, np.float32), (len(axis_points), 1)), triad_rgba]
+            [np.tile(np.asarray(colours.AXIS_LINE, np.float32), (len(axis_points), 1)), triad_rgba, base_rgba]
         )
         self._lines = gl.GLLinePlotItem(pos=np.zeros((len(rgba), 3)), color=rgba, width=1.5, mode="lines")
         self.items: list[gl.GLGraphicsItem.GLGraphicsItem] = [self._solids, self._lines]
@@ -100,11 +104,11 @@ class ArmFigure:
     def place(self, frames: Sequence[np.ndarray]) -> None:
         """Base, J1…J6, TCP frames: part k rides on frame k."""
         self._solids.set_frames(frames)
-        axis_points, triad_points = self._line_points
+        axis_points, triad_points, base_points = self._line_points
         placed = [
             _transformed(axis_points[2 * j : 2 * j + 2], frames[j + 1]) for j in range(len(axis_points) // 2)
         ]
-        placed.append(_transformed(triad_points, frames[7]))
+        placed += [_transformed(triad_points, frames[7]), base_points]
         self._lines.setData(pos=np.concatenate(placed).astype(np.float32))
 
     def set_joint_colour(self, joint_index: int, colour: colours.Rgba) -> None:

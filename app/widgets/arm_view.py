@@ -252,13 +252,12 @@ class ArmView(QWidget):
                 figure.remove()
         reach = ArmGeometry.from_dh(params.dh).reach
         shape = arm_shape(kin.frames((0.0,) * JOINTS), reach)
-        self._arm = ArmFigure(self._gl, shape)
+        self._arm = ArmFigure(self._gl, shape, base_triad=0.3 * reach)  # with the base triad: one item less
+        self._base_triad.setVisible(False)
         self._ghost = GhostFigure(self._gl, shape)
         self._grid.setSize(4 * reach, 4 * reach)
         spacing = _round_spacing(reach / 5)
         self._grid.setSpacing(spacing, spacing)
-        points, rgba = triad_lines(0.3 * reach)
-        self._base_triad.setData(pos=points, color=rgba)
         self._place_arm()
         self._place_ghost()
         self._tint_joints()
@@ -376,7 +375,7 @@ class ArmView(QWidget):
         self._grid = gl.GLGridItem(color=grid_colour, antialias=False, glOptions="opaque")
         view.addItem(self._grid)
         points, rgba = triad_lines(100.0)
-        self._base_triad = gl.GLLinePlotItem(pos=points, color=rgba, width=2.0, mode="lines")
+        self._base_triad = gl.GLLinePlotItem(pos=points, color=rgba, width=1.5, mode="lines")  # till an arm
         view.addItem(self._base_triad)
         self._path_lines = gl.GLLinePlotItem(
             pos=np.zeros((2, 3), dtype=np.float32), color=colours.PATH_SOLID, width=_PATH_WIDTH, mode="lines"
