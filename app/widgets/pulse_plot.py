@@ -84,7 +84,7 @@ class _PulseCurve(pg.PlotCurveItem):
     def set_points(
         self, x: np.ndarray, y: np.ndarray, y_bounds: tuple[float, float] | None, finite: bool
     ) -> None:
-        """`y_bounds`: y's lowest and highest number (None: let pyqtgraph find them); `finite`: y has no NaN."""
+        """`y_bounds`: y's lowest and highest number (None: pyqtgraph finds them); `finite`: no NaN in y."""
         self._known = ((float(x[0]), float(x[-1])), y_bounds) if len(x) and y_bounds is not None else None
         if finite:
             self.setData(x, y, connect="all", skipFiniteCheck=True)
