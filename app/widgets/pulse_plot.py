@@ -408,17 +408,17 @@ class PulsePlot(QWidget):
         if self._paused:
             self._draw_stale()
             return
-        fresh = False  # a new history or window: both ranges refitted now
+        fresh = changed = False  # fresh: a new history or window, both ranges refitted now
         if self._history is not None:
             times, pulses = self._history.window(self._window_s)
             key = (len(times), float(times[-1]) if len(times) else 0.0)
             if key != self._shown_key:
-                fresh = self._shown_key is None
+                fresh, changed = self._shown_key is None, True
                 self._shown_key = key
                 self._take(np.asarray(times, dtype=np.float64), np.asarray(pulses))
         # The range first: the curves are then cut to the range they are shown in once. A new sample
         # moves the ranges only as `_follow` says: a refit at every sample re-laid the value axis out.
-        self._follow(force=fresh)
+        self._follow(force=fresh, changed=changed)
         self._draw_stale()
 
     def _show(self, times: np.ndarray, pulses: np.ndarray) -> None:
@@ -462,10 +462,11 @@ class PulsePlot(QWidget):
             self._speed_cache = (self._times, joint_speeds(self._times, self._pulses))
         return self._speed_cache
 
-    def _follow(self, force: bool = False) -> None:
+    def _follow(self, force: bool = False, changed: bool = True) -> None:
         """While following: the time axis ends at now (to the pixel: a 10-minute window moves a pixel every
         0.75 s, not at every frame), the value axis holds the shown joints' values within it, refitted only
-        when they leave it or fill less than a third of it (`force`: refitted now)."""
+        when they leave it or fill less than a third of it (`force`: refitted now; not `changed`: the samples
+        are those of the last call)."""
         if not self._following or self._paused:
             return
         box = self._box(self.view)
@@ -474,6 +475,8 @@ class PulsePlot(QWidget):
         x_range: tuple[float, float] | None = (high - self._window_s, high)
         (x_now, y_now) = box.viewRange()
         if not force and _same(x_now, x_range, pixel):
+            if not changed:
+                return  # the same samples in the same range: the values' span is as it was
             x_range = None
         y_range = None
         values = self._value_span(x_range or (x_now[0], x_now[1]))
