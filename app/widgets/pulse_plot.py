@@ -488,6 +488,9 @@ class PulsePlot(QWidget):
                 y_range = (low - 0.1 * span, high + 0.1 * span)
         if x_range is not None or y_range is not None:
             box.setRange(xRange=x_range, yRange=y_range, padding=0)
+            # The new transform now, before the curves are set: pyqtgraph would apply it when the paint
+            # begins, and its items' changed geometry then asked for a second paint of the whole view.
+            box.updateMatrix()
 
     def _box(self, view: PlotView) -> pg.ViewBox:
         return self._plots[view].getPlotItem().getViewBox()
