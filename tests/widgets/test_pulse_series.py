@@ -9,6 +9,7 @@ import pytest
 
 from app.widgets.pulse_series import (
     around_range,
+    column_spans,
     csv_text,
     hold_gaps,
     in_range,
@@ -71,3 +72,18 @@ def test_the_csv_has_local_times_and_whole_pulses():
     assert datetime.fromisoformat(stamp).timestamp() == pytest.approx(1_780_000_010.25)
     assert rest == ["-1", "0", "2.5", "4", "5", "6"]
     assert lines[1].endswith(",1,2,3,4,5,")  # J6 not reported yet
+
+
+def test_column_spans_pass_over_joints_not_reported_yet():
+    nan = float("nan")
+    values = np.array([[1.0, nan, nan], [-4.0, 2.0, nan], [3.0, 7.0, nan]])
+    lows, highs = column_spans(values)
+    assert list(lows[:2]) == [-4.0, 2.0] and list(highs[:2]) == [3.0, 7.0]
+    assert np.isnan(lows[2]) and np.isnan(highs[2])  # never reported: no span, and no warning
+
+
+def test_a_long_series_without_gaps_is_returned_as_it_is():
+    times = np.arange(100) * 0.1
+    pulses = np.zeros((100, 6))
+    held_times, held = hold_gaps(times, pulses)
+    assert held_times is times and held is pulses
