@@ -2,12 +2,17 @@
 
 from __future__ import annotations
 
+import time
+
 from PySide6.QtCore import QObject, Slot
 from PySide6.QtWidgets import QStatusBar
 
 from app.device.events import InternalError, JobFinished, JobKind
 from app.ui.language import message_language
 from app.ui.session_bridge import SessionBridge
+
+
+_ESTOP_SHOWN_S = 30.0
 
 
 class JobMessages(QObject):
@@ -18,6 +23,7 @@ class JobMessages(QObject):
         super().__init__(parent)
         self._bar = status_bar
         self._estop_text = ""
+        self._estop_until = 0.0  # time.monotonic() when the emergency stop's text may go
         self._failure_shown: tuple[JobKind, str] | None = None  # the job failure the status bar shows
         bridge.job_finished.connect(self._on_job_finished)
         bridge.internal_error.connect(self._show_internal_error)
@@ -25,7 +31,8 @@ class JobMessages(QObject):
     @Slot(str)
     def show_emergency_stop(self, text: str) -> None:
         self._estop_text = text
-        self._bar.showMessage(text, 30_000)
+        self._estop_until = time.monotonic() + _ESTOP_SHOWN_S
+        self._bar.showMessage(text, int(_ESTOP_SHOWN_S * 1000))
 
     @Slot(object)
     def _on_job_finished(self, event: JobFinished) -> None:
@@ -41,8 +48,13 @@ class JobMessages(QObject):
             self._failure_shown = (event.kind, message)
         elif self._failure_shown == (event.kind, self._bar.currentMessage()):
             # A failure still shown is over once a job of its kind succeeds: it must not stand beside a
-            # panel's "confirmed" as if it were the present state.
-            self._bar.clearMessage()
+            # panel's "confirmed" as if it were the present state. What an emergency stop sent stays its time.
+            left = self._estop_until - time.monotonic()
+            if self._estop_text and self._failure_shown[1].startswith(self._estop_text) and left > 0:
+                self._bar.showMessage(self._estop_text, int(left * 1000))
+            else:
+                self._bar.clearMessage()
+            self._failure_shown = None
 
     @Slot(object)
     def _show_internal_error(self, event: InternalError) -> None:

@@ -50,12 +50,36 @@ def test_the_status_bar_names_the_bytes_sent_in_debug_mode(qtbot, window, tmp_pa
 def test_cancelled_jobs_do_not_hide_what_the_emergency_stop_sent(qtbot, window: MainWindow, tmp_path) -> None:
     _connect(qtbot, window, tmp_path)
     session = window.context.session
+    shown_since: list[str] = []
+    window.statusBar().messageChanged.connect(shown_since.append)
     session.query("VE", timeout=30.0)  # lines in idle mode are ignored: it waits for a reply that never comes
     window.estop_action.trigger()
     shown = window.statusBar().currentMessage()
     assert shown.startswith("Emergency stop sent: ")
-    qtbot.waitUntil(lambda: "cancelled" in window.statusBar().currentMessage(), timeout=5000)
-    assert window.statusBar().currentMessage().startswith(shown)
+    # Read from the messages shown: a query that succeeds soon after (the speed panel's) ends the failure.
+    qtbot.waitUntil(lambda: any("cancelled" in m for m in shown_since), timeout=10_000)
+    assert next(m for m in shown_since if "cancelled" in m).startswith(shown)
+
+
+def test_a_query_that_succeeds_after_the_stop_leaves_what_the_stop_sent(qtbot, window, tmp_path) -> None:
+    _connect(qtbot, window, tmp_path)
+    session = window.context.session
+    shown_since: list[str] = []
+    window.statusBar().messageChanged.connect(shown_since.append)
+    queries_ok: list[bool] = []
+    window.context.bridge.job_finished.connect(
+        lambda e: queries_ok.append(True) if e.kind is JobKind.QUERY and e.ok else None
+    )
+    session.query("VE", timeout=30.0)
+    window.estop_action.trigger()
+    shown = window.statusBar().currentMessage()
+    qtbot.waitUntil(lambda: any("cancelled" in m for m in shown_since), timeout=10_000)
+    assert session.set_mode(Mode.DEBUG).result(10) is Mode.DEBUG
+    before = len(queries_ok)
+    session.query("VE", timeout=5.0).result(10)
+    qtbot.waitUntil(lambda: len(queries_ok) > before, timeout=5000)  # its success has reached the window
+    assert window.statusBar().currentMessage() == shown
+
 
 
 def test_escape_while_not_connected_says_nothing_was_sent(qtbot, window: MainWindow) -> None:
