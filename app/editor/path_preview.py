@@ -68,6 +68,7 @@ class PathPreview(QObject):
         self._editor: ProgramEditor | None = None
         self._edition = 0  # counts edits, editor and parameter changes: a plan of an older one is dropped
         self._plan = EMPTY_PLAN
+        self._taught: tuple[tuple[float, ...], int | None] | None = None  # a point just taught, cursor then
         self._plan_edition = -1
         self._active = True
         self._again = False
@@ -133,14 +134,30 @@ class PathPreview(QObject):
         if self._editor is not None:
             self._editor.go_to(line, 1)
 
+    @Slot(object)
+    def show_taught(self, joints: Sequence[float]) -> None:
+        """A point just taught: the ghost there until the editor's cursor moves (where the cursor's line has
+        no planned target of its own)."""
+        cursor = self._editor.view.textCursor().position() if self._editor is not None else None
+        self._taught = (tuple(float(v) for v in joints), cursor)
+        self.show_ghost()
+
     @Slot()
     def show_ghost(self) -> None:
-        """The ghost arm at the target of the line under the editor's cursor (none: no ghost)."""
+        """The ghost arm at the target of the line under the editor's cursor, else at a point just taught
+        while the cursor stays where the teach left it (none: no ghost)."""
         if self._view is None:
             return
         joints = None
-        if self._editor is not None and self.current:
-            joints = self._plan.targets.get(self._editor.view.textCursor().blockNumber() + 1)
+        cursor = self._editor.view.textCursor() if self._editor is not None else None
+        if cursor is not None and self.current:
+            joints = self._plan.targets.get(cursor.blockNumber() + 1)
+        if joints is None and self._taught is not None:
+            taught, at = self._taught
+            if cursor is not None and cursor.position() == at:
+                joints = taught
+            else:
+                self._taught = None  # the cursor moved on: the taught point is a line like any other now
         self._view.set_ghost(joints)
 
     @Slot()

@@ -11,7 +11,6 @@ from app.device.events import InternalError, JobFinished, JobKind
 from app.ui.language import message_language
 from app.ui.session_bridge import SessionBridge
 
-
 _ESTOP_SHOWN_S = 30.0
 
 

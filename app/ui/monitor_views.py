@@ -121,6 +121,7 @@ class MonitorViews(QObject):
         self.arm_dock.visibilityChanged.connect(self.preview.set_active)
         context.robot.changed.connect(self._share_parameters)
         window.documents.current_changed.connect(self._follow_document)
+        window.position_panel.teach.point_taught.connect(self.preview.show_taught)
         self.arm_view.software_renderer_wanted.connect(self._use_software_opengl)
         self.camera_menu = self._camera_menu()
         self._share_parameters()

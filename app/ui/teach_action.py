@@ -22,6 +22,7 @@ class TeachAction(QObject):
     chosen form, `failed` says why none came. Available while connected in debug mode."""
 
     line_taught = Signal(str)
+    point_taught = Signal(object)  # the taught point's joint angles (a tuple of six), after line_taught
     failed = Signal(str)
 
     def __init__(self, context: StudioContext, parent: QObject | None = None) -> None:
@@ -76,10 +77,18 @@ class TeachAction(QObject):
                 return format_teach_joint(position.values)
             pose = kinematics.fk(position.values)
             return format_teach_cartesian(pose.x, pose.y, pose.z, pose.a, pose.b, pose.c, 0.0)
-        x, y, z, a, b, c, *rest = position.values
-        d = rest[0] if rest else 0.0
         if self._form is TeachForm.CARTESIAN:
-            return format_teach_cartesian(x, y, z, a, b, c, d)
+            x, y, z, a, b, c, *rest = position.values
+            return format_teach_cartesian(x, y, z, a, b, c, rest[0] if rest else 0.0)
+        joints = self.joints(position)
+        return format_teach_joint(joints) if joints is not None else None
+
+    def joints(self, position: TeachPosition) -> tuple[float, ...] | None:
+        """The taught point's joint angles: as taught, or by our inverse kinematics from a Cartesian teach
+        output, seeded with the known position (None: no solution)."""
+        if position.form is TeachForm.JOINT:
+            return tuple(position.values)
+        x, y, z, a, b, c, *rest = position.values
         params = self._context.robot.parameters
         known = self._context.session.positions.degrees(params)
         seed = (
@@ -87,8 +96,8 @@ class TeachAction(QObject):
             if all(v is not None for v in known)
             else list(params.power_on_angles)
         )
-        result = kinematics.ik(Pose(x, y, z, a, b, c, d), seed)
-        return format_teach_joint(result.joints) if result.joints is not None else None
+        result = self._context.robot.kinematics.ik(Pose(x, y, z, a, b, c, rest[0] if rest else 0.0), seed)
+        return tuple(result.joints) if result.joints is not None else None
 
     @Slot(object)
     def _on_job_finished(self, event: JobFinished) -> None:
@@ -108,6 +117,9 @@ class TeachAction(QObject):
             )  # fmt: skip
             return
         self.line_taught.emit(line)
+        joints = self.joints(position)
+        if joints is not None:
+            self.point_taught.emit(joints)
 
     def _update_available(self) -> None:
         self.action.setEnabled(self.available)

@@ -160,3 +160,26 @@ def test_asking_for_the_software_renderer_is_kept_for_the_next_start(qtbot, tmp_
         assert application.wants_software_opengl()  # read before the next QApplication exists
     finally:
         close_window(window)
+
+
+def test_a_point_just_taught_stands_as_the_ghost_until_the_cursor_moves(qtbot, connected) -> None:
+    window, controller = connected
+    window.docks["arm_dock"].raise_()
+    _jog(qtbot, controller, window, 2, 1.0)
+    taught = tuple(controller.joints_deg)
+    editor = window.documents.current_editor()
+    editor.set_text("")
+    window.position_panel.teach_button.click()
+    qtbot.waitUntil(lambda: editor.text().startswith("G00 J1="), timeout=10_000)
+    view = window.monitor.arm_view
+    qtbot.waitUntil(lambda: view.ghost_joints is not None, timeout=5000)
+    assert view.ghost_joints == pytest.approx(taught, abs=TOLERANCE_DEG)
+    editor.go_to(2, 1)  # the empty line after it stays where the teach left the cursor: nothing changes
+    assert view.ghost_joints == pytest.approx(taught, abs=TOLERANCE_DEG)
+    editor.view.textCursor().insertText("G06 T=100")  # a line without a target typed there: the ghost goes
+    assert view.ghost_joints is None
+    editor.go_to(1, 1)  # the taught line, once planned, has its own target there
+    preview = window.monitor.preview
+    qtbot.waitUntil(lambda: preview.current and not preview.pending, timeout=10_000)
+    editor.go_to(1, 2)
+    assert view.ghost_joints == pytest.approx(taught, abs=TOLERANCE_DEG)
