@@ -81,7 +81,6 @@ def test_a_query_that_succeeds_after_the_stop_leaves_what_the_stop_sent(qtbot, w
     assert window.statusBar().currentMessage() == shown
 
 
-
 def test_escape_while_not_connected_says_nothing_was_sent(qtbot, window: MainWindow) -> None:
     window.estop_action.trigger()
     assert window.statusBar().currentMessage() == "Emergency stop: not connected, nothing was sent."
