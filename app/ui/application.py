@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import sys
 from importlib.resources import as_file
 from pathlib import Path
@@ -12,7 +13,8 @@ from PySide6.QtWidgets import QApplication, QMessageBox
 
 from app import __version__
 from app.command_line import display_language
-from app.device.session import Session
+from app.device.position_history import MAX_RATE_HZ
+from app.device.session import Session, SessionOptions
 from app.resources import resource
 from app.robot.params.document import vendor_document
 from app.ui import settings as keys
@@ -73,14 +75,22 @@ def build_context(settings: Settings | None = None) -> StudioContext:
     example = vendor_document()
     params = example.parameters()
     bridge = SessionBridge()
-    session = Session(bridge.post, parameters=params)
+    settings = settings or Settings()
+    session = Session(bridge.post, session_options(settings), parameters=params)
     robot = RobotModel(params, document=example)
 
     def share_parameters() -> None:  # the session picks its emergency stop by them
         session.parameters = robot.parameters
 
     robot.changed.connect(share_parameters)
-    return StudioContext(session, bridge, settings or Settings(), robot)
+    return StudioContext(session, bridge, settings, robot)
+
+
+def session_options(settings: Settings) -> SessionOptions:
+    """The session's position polling as the settings have it (a rate out of 1–50 Hz is brought into it)."""
+    hz = settings.get(keys.POSITION_POLL_HZ)
+    hz = min(max(hz, 1.0), MAX_RATE_HZ) if math.isfinite(hz) else SessionOptions().position_hz
+    return SessionOptions(position_hz=hz, poll_positions_in_programs=settings.get(keys.POSITIONS_IN_PROGRAMS))
 
 
 def build_window(

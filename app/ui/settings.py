@@ -35,6 +35,9 @@ LAYOUT_STATES: dict[str, Setting[bytes]] = {
 # Qt's software OpenGL (opengl32sw.dll, shipped with PySide6) for the 3D view, from the next start: where the
 # PC's driver gives no usable OpenGL (a remote desktop session, an old Intel driver).
 SOFTWARE_OPENGL: Setting[bool] = Setting("view/software_opengl", False)
+# `P=J#` rounds per second while the arm moves (read at start; 1–50), and whether also into a running program.
+POSITION_POLL_HZ: Setting[float] = Setting("positions/poll_hz", 10.0)
+POSITIONS_IN_PROGRAMS: Setting[bool] = Setting("positions/poll_in_programs", False)
 JOG_MODE: Setting[str] = Setting("jog/mode", "step")  # JogMode value
 JOG_STEP: Setting[float] = Setting("jog/step", 1.0)
 KEYBOARD_JOG: Setting[bool] = Setting("jog/keyboard", False)
