@@ -154,7 +154,7 @@ class PathPreview(QObject):
             joints = self._plan.targets.get(cursor.blockNumber() + 1)
         if joints is None and self._taught is not None:
             taught, at = self._taught
-            if cursor is not None and cursor.position() == at:
+            if (cursor.position() if cursor is not None else None) == at:  # no program tab: shown till one is
                 joints = taught
             else:
                 self._taught = None  # the cursor moved on: the taught point is a line like any other now

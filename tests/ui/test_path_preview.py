@@ -171,3 +171,10 @@ def _listed(problems: ProblemsPanel) -> set[tuple[str, int]]:
 
 def _xyz_of(pose) -> np.ndarray:
     return np.array([pose.x, pose.y, pose.z])
+
+
+def test_a_point_taught_without_a_program_tab_stands_as_the_ghost(qtbot, robot) -> None:
+    view = RecordingView()
+    preview = PathPreview(view, robot.parameters, debounce_ms=20)
+    preview.show_taught((10.0, -20.0, -60.0, 0.0, -90.0, 0.0))
+    assert view.ghost == (10.0, -20.0, -60.0, 0.0, -90.0, 0.0)
