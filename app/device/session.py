@@ -1,10 +1,11 @@
 """The controller as the application sees it: link state, current mode, link health, commands and jobs.
 
-Threads: the link's reader feeds the decoder here (`_on_bytes`); a poller thread sends `0x05`; a job
-thread runs long operations (mode changes, uploads, read-backs). Every method is safe to call from the GUI
-thread and returns at once. Events go to one `listener`, called from those threads; the Qt bridge in
-`app/ui/` queues them to the GUI thread. A bug caught in any of those threads (a listener that raises
-included) is logged with its traceback and reported once as an `InternalError`; the thread goes on.
+Threads: the link's reader feeds the decoder here (`_on_bytes`); a poller thread sends `0x05` and `P=J#`
+(`session_polling.py`); a job thread runs long operations (mode changes, uploads, read-backs). Every method
+is safe to call from the GUI thread and returns at once. Events go to one `listener`, called from those
+threads; the Qt bridge in `app/ui/` queues them to the GUI thread. A bug caught in any of those threads (a
+listener that raises included) is logged with its traceback and reported once as an `InternalError`; the
+thread goes on.
 """
 
 from __future__ import annotations
@@ -46,6 +47,7 @@ from app.device.position_polling import PositionPolling
 from app.device.position_trust import PositionTrust, TrustWatch
 from app.device.positions import POSITION_QUERY_NAMES, JointPositions, PositionTracker, closes_reading
 from app.device.replies import MODE_QUERY, MessageLog, answered_kind
+from app.device.session_polling import SessionPolling, is_mode_report
 from app.findings import Text
 from app.robot.params.model import RobotParameters
 
@@ -57,8 +59,6 @@ _TRANSFER_JOBS = frozenset(
 )
 # Modes in which the controller ignores lines, so `P=` queries go unanswered (protocol.md section 2).
 _DEAF_TO_LINES = frozenset({Mode.IDLE, Mode.FILE, Mode.RESET})
-# What a 0x05 answer or a control byte can be; any other byte written in file mode is file text.
-_CONTROL_BYTES = frozenset(b.value for b in ControlByte if b is not ControlByte.STOP)
 
 
 @dataclass(frozen=True, slots=True)
@@ -92,12 +92,6 @@ class Session(MotionCommands):
         self._url = ""
         self._decoder = Decoder(self._encoding)
         self.log = MessageLog()
-        self._answered = 0
-        self._missed = 0
-        self._poll_outstanding = False
-        self._poll_suspended = 0  # jobs that need the line quiet (file mode)
-        self._file_text_sent = False  # text written in file mode outside a transfer job (the console's)
-        self._left_stale_file_mode = False  # 0x10 sent once on this link (see _leave_stale_file_mode)
         self._file_cut_at: float | None = None  # when a link last ended in file mode (see _await_cut_body)
         self._positions = PositionTracker()
         self._trust = TrustWatch()
@@ -105,11 +99,19 @@ class Session(MotionCommands):
         self.history = PositionHistory(rate_hz=max(MAX_RATE_HZ, options.position_hz))  # every whole reading
         self._port: serial.SerialBase | None = None  # kept after a loss, to reopen the same adapter
         self._closer: threading.Thread | None = None
-        self._stop = threading.Event()
         self.faults = FaultWatch(_log, self._report_fault)  # shared by the link, the jobs and the poller
         self._jobs = JobRunner(self._emit, self.faults)
-        self._poller = threading.Thread(target=self._poll_loop, name="session-poller", daemon=True)
-        self._poller.start()
+        self._polling = SessionPolling(
+            self,
+            self._lock,
+            self._position_polling,
+            poll_hz=options.poll_hz,
+            position_hz=options.position_hz,
+            emit=self._emit,
+            set_state=self._set_state,
+            transfer_running=self._transfer_running,
+        )
+        self._polling.start()
 
     # --- state ----------------------------------------------------------------------------------
     @property
@@ -134,7 +136,7 @@ class Session(MotionCommands):
 
     @property
     def health(self) -> tuple[int, int]:
-        return self._answered, self._missed
+        return self._polling.health
 
     def _emit(self, event: SessionEvent) -> None:
         try:
@@ -159,7 +161,7 @@ class Session(MotionCommands):
             if mode is self._mode:
                 return
             before, self._mode = self._mode, mode
-            self._file_text_sent = False
+            self._polling.mode_changed()
             self.log.values_answered(mode not in _DEAF_TO_LINES)
         self._position_polling.mode_seen(mode)
         self._emit(ModeChanged(mode))
@@ -228,12 +230,8 @@ class Session(MotionCommands):
         with self._lock:
             self._port = port
             self._link = link
-            self._answered = self._missed = 0
-            self._poll_outstanding = False
-            self._poll_suspended = 0
+            self._polling.link_started()
             self._mode = None
-            self._file_text_sent = False
-            self._left_stale_file_mode = False
             self._decoder = Decoder(self._encoding)
         self.log.values_answered(True)  # the mode is not known: debug, run and homing answer `P=`
         self.log.forget()  # nothing sent on the last link will be answered on this one
@@ -276,8 +274,8 @@ class Session(MotionCommands):
         """Inside a connect job, before the port opens: where the last link ended in file mode (a transfer
         cut by a lost port or a disconnect), wait until the controller has dropped a body it may have been
         receiving (ERR timeout, protocol.md section 4). Until then every byte is a body byte: the polls of
-        the new link, and the 0x10 of _leave_stale_file_mode, would keep the transfer alive and at last be
-        stored in the slot as its end."""
+        the new link, and the 0x10 of `SessionPolling.leave_stale_file_mode`, would keep the transfer alive
+        and at last be stored in the slot as its end."""
         cut = self._file_cut_at
         if cut is not None:
             job.pause(cut + conventions.FILE_CUT_QUIET_S - time.monotonic())
@@ -286,10 +284,10 @@ class Session(MotionCommands):
         """End the session for good: port closed, threads stopped (bounded in time)."""
         self.disconnect()
         self._await_closed()
-        self._stop.set()
+        self._polling.stop()
         self.log.wake()
         self._jobs.stop()
-        self._poller.join(1.0)
+        self._polling.join(1.0)
 
     def _on_lost(self, reason: str) -> None:
         with self._lock:
@@ -305,13 +303,7 @@ class Session(MotionCommands):
         self._emit(TrafficPassed(traffic))
         if traffic.direction is Direction.OUT:
             # Every byte the host writes passes here (e-stop, mode changes, the console's raw bytes).
-            if (
-                self._mode is Mode.FILE
-                and traffic.origin is not Origin.POLL
-                and any(byte not in _CONTROL_BYTES for byte in traffic.data)
-                and not self._transfer_running()
-            ):
-                self._file_text_sent = True  # a file typed by hand may be under way: see _polling_active
+            self._polling.written(traffic)
             if (
                 traffic.origin is not Origin.POLL
                 and self._mode is not Mode.FILE
@@ -333,16 +325,12 @@ class Session(MotionCommands):
             messages = self._decoder.feed(data)
         for message in messages:
             if isinstance(message, ModeReport):
-                with self._lock:
-                    self._poll_outstanding = False
-                    self._answered += 1
-                    changed_health = self._missed != 0
-                    self._missed = 0
+                report_health = self._polling.mode_reported()
                 self._set_mode(message.mode)
                 if self._state is SessionState.NOT_RESPONDING:
                     self._set_state(SessionState.ONLINE)
-                if changed_health or self._answered % 4 == 1:
-                    self._emit(HealthChanged(self._answered, self._missed))
+                if report_health:
+                    self._emit(HealthChanged(*self._polling.health))
             now = time.monotonic()
             positions = self._positions.update(message, now, self.parameters)
             if positions is not None:
@@ -354,82 +342,12 @@ class Session(MotionCommands):
             if positions is not None:
                 self._emit(PositionChanged(positions))
 
-    # --- polling --------------------------------------------------------------------------------
-    def _polling_active(self) -> bool:
-        return (
-            self._state.is_open
-            and self._link is not None
-            and self._poll_suspended == 0
-            and (self._mode is not Mode.FILE or self._file_mode_polled())
-        )
-
-    def _file_mode_polled(self) -> bool:
-        """0x05 goes unanswered in file mode, but an answer shows that the controller has left it (its own
-        buttons, the console's 0x10). Not while a transfer runs, nor once text was written there outside
-        one (a file typed in the console): a 0x05 must never land inside a file's body."""
-        return not self._file_text_sent and not self._transfer_running()
-
+    # --- polling (session_polling.py) -----------------------------------------------------------
     def _transfer_running(self) -> bool:
         return self._jobs.running_kind in _TRANSFER_JOBS
 
     def _send_query(self, origin: Origin) -> None:
         self.send(protocol.control(ControlByte.QUERY), origin)
-
-    def _poll_loop(self) -> None:
-        mode_period = 1.0 / self._options.poll_hz
-        position_period = 1.0 / self._options.position_hz
-        next_mode = next_position = time.monotonic()
-        tick = min(mode_period, position_period, 0.025)
-        while not self._stop.wait(tick):
-            now = time.monotonic()
-            if now >= next_position:
-                next_position = now + position_period
-                self._poll_guarded(self._poll_positions)
-            if now >= next_mode:
-                next_mode = now + mode_period
-                self._poll_guarded(self._poll_mode)
-
-    def _poll_guarded(self, poll: Callable[[], None]) -> None:
-        try:
-            poll()
-        except Exception as exc:  # a bug in one poll must not end polling (link health would freeze)
-            self.faults.caught("session poller", exc)
-
-    def _poll_mode(self) -> None:
-        with self._lock:
-            if not self._polling_active():
-                return
-            if self._mode is Mode.FILE:
-                # Silence is file mode's answer: neither counted as a query nor missed as a poll.
-                link = self._link
-                if link is not None:
-                    link.send(protocol.control(ControlByte.QUERY), Origin.POLL)
-                return
-            if self._poll_outstanding:
-                self._missed += 1
-                missed = self._missed
-            else:
-                missed = -1
-            if missed == conventions.STALE_FILE_MODE_POLLS:
-                self._leave_stale_file_mode()  # ahead of this poll's 0x05, which idle mode then answers
-            self._poll_outstanding = True
-            self._send_query(Origin.POLL)  # under the lock: a poll never slips out after suspend_polling
-        if missed >= 0:
-            self._emit(HealthChanged(self._answered, missed))
-            if missed >= conventions.UNANSWERED_POLLS_LIMIT and self._state is SessionState.ONLINE:
-                self._set_state(
-                    SessionState.NOT_RESPONDING, f"{missed} polls unanswered: is the controller on?"
-                )
-
-    def _poll_positions(self) -> None:
-        with self._lock:
-            if not (self._polling_active() and self._position_polling.should_poll(self._mode)):
-                return
-            link = self._link
-        if link is not None:
-            queries = b"".join(protocol.query(name) for name in POSITION_QUERY_NAMES)
-            self.log.ask(queries, lambda data: link.send(data, Origin.POLL))  # their replies are counted off
-            self._position_polling.round_sent()
 
     def poll_positions(self, on: bool) -> None:
         """`P=J1` … `P=J6` at `position_hz` in debug mode while on (the jog pad's standing request), besides
@@ -444,8 +362,7 @@ class Session(MotionCommands):
     @property
     def polling_positions(self) -> bool:
         """Whether `P=J#` rounds go out now."""
-        with self._lock:
-            return self._polling_active() and self._position_polling.should_poll(self._mode)
+        return self._polling.polling_positions
 
     @property
     def positions(self) -> JointPositions:
@@ -459,22 +376,10 @@ class Session(MotionCommands):
     def suspend_polling(self, job: Job, settle: float = 0.5) -> None:
         """No more polls; returns once every 0x05 sent is answered (or `settle` s have passed), so that
         a mode report arriving afterwards answers a query of the caller's own."""
-        with self._lock:
-            self._poll_suspended += 1
-        deadline = time.monotonic() + settle
-        try:
-            while self.log.unanswered(MODE_QUERY) and time.monotonic() < deadline:
-                self.wait_for(job, _is_mode_report, self.log.mark(), 0.05)
-        except BaseException:  # cancelled: polling must not stay suspended for good
-            self.resume_polling()
-            raise
-        with self._lock:
-            self._poll_outstanding = False
-            self.log.forget(MODE_QUERY)  # a reply lost on the line must not hold up the next wait
+        self._polling.suspend(job, settle)
 
     def resume_polling(self) -> None:
-        with self._lock:
-            self._poll_suspended = max(0, self._poll_suspended - 1)
+        self._polling.resume()
 
     # --- sending --------------------------------------------------------------------------------
     def send(self, data: bytes, origin: Origin = Origin.USER) -> int | None:
@@ -547,35 +452,19 @@ class Session(MotionCommands):
         """Send 0x05 and wait for its answer; None when none came (file mode, or no controller).
         Answers to earlier queries still on the line are passed over. Where the answer does not come
         (one lost on the line leaves one query too many counted), the latest answer seen counts. On a link
-        where nothing has answered yet, asked once more after 0x10 (`_leave_stale_file_mode`)."""
+        where nothing has answered yet, asked once more after 0x10 (`leave_stale_file_mode`, in
+        session_polling.py)."""
         link = self.require_link()
         asked = self.log.ask(protocol.control(ControlByte.QUERY), lambda d: link.send(d, Origin.SYSTEM))
-        reply = self.wait_for(job, _is_mode_report, asked.mark, timeout, asked.ahead[MODE_QUERY])
+        reply = self.wait_for(job, is_mode_report, asked.mark, timeout, asked.ahead[MODE_QUERY])
         if isinstance(reply, ModeReport):
             return reply.mode
         latest = [m for _, m in self.log.since(asked.mark) if isinstance(m, ModeReport)]
         if latest:
             return latest[-1].mode
-        if again and self._leave_stale_file_mode():
+        if again and self._polling.leave_stale_file_mode():
             return self.ask_mode(job, timeout, again=False)
         return None
-
-    def _leave_stale_file_mode(self) -> bool:
-        """A controller that has not answered one 0x05 on this link may be in file mode, left there by a
-        transfer that a lost connection (or a killed application) cut off: 0x05 goes unanswered there and
-        only 0x10 takes it out. Sent once a link, and only then; harmless in any other mode (debug mode
-        would have answered; run and homing mode ignore 0x10 before a pause). True where 0x10 has gone out on
-        this link (now, or earlier by the poller) and nothing has answered since: a question is worth asking
-        again."""
-        with self._lock:
-            link = self._link
-            if self._answered or link is None or self._mode is Mode.FILE:
-                return False
-            if self._left_stale_file_mode:
-                return True
-            self._left_stale_file_mode = True
-            link.send(protocol.control(ControlByte.IDLE), Origin.SYSTEM)
-        return True
 
     def query(self, name: str, timeout: float = 1.0) -> Job:
         """`P=NAME`; the job's result is the ValueReply."""
@@ -667,7 +556,3 @@ class Session(MotionCommands):
         if not isinstance(reply, reply_type):
             raise JobFailed(no_reply)
         return reply
-
-
-def _is_mode_report(message: Message) -> bool:
-    return isinstance(message, ModeReport)
