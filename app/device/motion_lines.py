@@ -5,14 +5,16 @@ from __future__ import annotations
 import re
 
 # Debug-mode lines of protocol.md section 3 that move the arm, stop it (it decelerates) or set a counter;
-# and program lines (`G..`) but settings, flow and data (G07, G08, G09), which move nothing.
+# and program lines (`G..`, or `GGn` for `G0n`: protocol.md section 5) but settings, flow and data (G07, G08,
+# G09), which move nothing.
 _MOTION_LINE = re.compile(
     rb"""(?: [0.]                       # stop all motion
          | J[1-6][-+<>0]                # jog, swing, joint stop
          | T[XYZABC][-+]                # Cartesian jog
          | P\s*J[1-6]\s*=.*             # position counter set
          | CLR\s*=\s*ST_PUL             # counters to zero
-         | G(?!0[789]\b)\d+\b.*         # a program line typed or taught
+         | G(?:G(?![789]\b)\d           # a program line typed or taught: GG0 to GG6,
+             | (?!0[789]\b)\d+)\b.*       # G00 to G41 (and codes the parser does not know)
          )""",
     re.VERBOSE | re.IGNORECASE,
 )

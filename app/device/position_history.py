@@ -43,10 +43,6 @@ class PositionHistory:
             self._next = (i + 1) % self.capacity
             self._count = min(self._count + 1, self.capacity)
 
-    def clear(self) -> None:
-        with self._lock:
-            self._next = self._count = 0
-
     def latest(self) -> tuple[float, np.ndarray] | None:
         """The newest sample (time, pulses), or None when empty."""
         with self._lock:
@@ -67,12 +63,6 @@ class PositionHistory:
                 return self._ordered(0)
             since = self._times[(self._next - 1) % self.capacity] - seconds
             return self._ordered(self._count_since(since))
-
-    def speeds(self, seconds: float | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """Joint speeds in pulses/s at each sample of the window (all samples when None), from the
-        differences to its neighbours (np.gradient over the sample times); empty below two samples."""
-        times, pulses = self.all() if seconds is None else self.window(seconds)
-        return times, joint_speeds(times, pulses)
 
     def _count_since(self, since: float) -> int:
         """How many of the samples kept are at `since` or later (caller holds the lock): a binary search in

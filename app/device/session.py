@@ -70,6 +70,8 @@ class SessionOptions:
     # lines would land in the program's serial input; teach and echo output (RCM=1) are read in any case.
     poll_positions_in_programs: bool = False
     encoding: str = conventions.WIRE_ENCODING_DEFAULT
+    # Monotonic seconds for when positions stood still or turned stale: a test steps it by hand.
+    clock: Callable[[], float] = time.monotonic
 
 
 class Session(MotionCommands):
@@ -95,7 +97,11 @@ class Session(MotionCommands):
         self._file_cut_at: float | None = None  # when a link last ended in file mode (see _await_cut_body)
         self._positions = PositionTracker()
         self._trust = TrustWatch()
-        self._position_polling = PositionPolling(poll_programs=options.poll_positions_in_programs)
+        self._position_polling = PositionPolling(
+            options.clock,
+            poll_programs=options.poll_positions_in_programs,
+            period_s=1.0 / options.position_hz,
+        )
         self.history = PositionHistory(rate_hz=max(MAX_RATE_HZ, options.position_hz))  # every whole reading
         self._port: serial.SerialBase | None = None  # kept after a loss, to reopen the same adapter
         self._closer: threading.Thread | None = None
@@ -349,11 +355,6 @@ class Session(MotionCommands):
     def _send_query(self, origin: Origin) -> None:
         self.send(protocol.control(ControlByte.QUERY), origin)
 
-    def poll_positions(self, on: bool) -> None:
-        """`P=J1` … `P=J6` at `position_hz` in debug mode while on (the jog pad's standing request), besides
-        the polling that any motion command starts until the arm stands still (position_polling.py)."""
-        self._position_polling.requested = on
-
     def request_positions(self) -> None:
         """Positions polled now, in debug mode, until they have stood still for a second (the jog pad's
         need before a jog): no standing request, so polling ends when nothing moves."""
@@ -363,6 +364,11 @@ class Session(MotionCommands):
     def polling_positions(self) -> bool:
         """Whether `P=J#` rounds go out now."""
         return self._polling.polling_positions
+
+    @property
+    def position_hz(self) -> float:
+        """`P=J#` rounds per second while positions are polled."""
+        return self._options.position_hz
 
     @property
     def positions(self) -> JointPositions:

@@ -218,8 +218,9 @@ class SessionPolling:
         with self._lock:
             if not (self._polling_active() and self._position_polling.should_poll(session.mode)):
                 return
-            link = session.link
-        if link is not None:
+            # Under the lock, as the mode poll: a round checked before `suspend` must not be queued after it
+            # (behind a job's 0x11, where it would be file text). `send` only queues (the link's own lock,
+            # never the port), and nothing holding the log's or the link's lock waits for this one.
             queries = b"".join(protocol.query(name) for name in POSITION_QUERY_NAMES)
-            session.log.ask(queries, lambda data: link.send(data, Origin.POLL))  # replies are counted off
+            session.send(queries, Origin.POLL)  # replies are counted off
             self._position_polling.round_sent()

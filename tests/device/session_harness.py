@@ -11,6 +11,7 @@ from typing import TypeVar
 from app.device.events import SessionEvent
 from app.device.link import Direction, Traffic
 from app.device.session import Session, SessionOptions
+from app.device.simulator.clock import ManualClock
 from app.device.simulator.controller import SimulatedController
 from app.robot.params.document import vendor_parameters
 
@@ -57,18 +58,21 @@ def wait_until(predicate: Callable[[], bool], timeout: float = 5.0, step: float 
 
 @dataclass
 class SimSession:
-    """A session, what it emitted, and the simulated controller at the other end of its link."""
+    """A session, what it emitted, and the simulated controller at the other end of its link; `clock`, where
+    given, is the session's own (when positions stood still or turned stale), stepped by the test."""
 
     session: Session
     events: Recorded
     controller: SimulatedController
+    clock: ManualClock | None = None
 
 
-def connected_session(url: str, poll_hz: float = 20.0) -> SimSession:
+def connected_session(url: str, poll_hz: float = 20.0, clock: ManualClock | None = None) -> SimSession:
     events = Recorded()
-    session = Session(events, SessionOptions(poll_hz=poll_hz), parameters=vendor_parameters())
+    options = SessionOptions(poll_hz=poll_hz, clock=time.monotonic if clock is None else clock.now)
+    session = Session(events, options, parameters=vendor_parameters())
     session.connect(url).result(5)
     assert session.link is not None
     controller = session.link.port.controller
     assert wait_until(lambda: session.mode is not None), "no answer to 0x05"
-    return SimSession(session, events, controller)
+    return SimSession(session, events, controller, clock)

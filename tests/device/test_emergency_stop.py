@@ -130,7 +130,7 @@ def test_each_mode_has_its_stop_then_idle_and_0x18_only_where_enabled(mode, expe
 def test_a_hold_jog_is_stopped(bench: SimSession) -> None:
     session, controller = bench.session, bench.controller
     assert session.set_mode(Mode.DEBUG).result(5) is Mode.DEBUG
-    session.poll_positions(True)
+    session.request_positions()
     assert wait_until(lambda: session.positions.complete)
     start = controller.joints_deg
     session.jog(1, JogDirection.PLUS)
@@ -216,7 +216,6 @@ def test_where_the_mode_is_unknown_both_stops_go_out_and_either_mode_stops(tmp_p
         advance(bench, 0.5)
         moved = controller.joints_deg
         assert moved[0] > 1.0
-        session.poll_positions(False)
         with controller.lock:  # no poll answer may make the mode known again before the stop goes out
             session.note_mode(None)
             wire = session.emergency_stop()

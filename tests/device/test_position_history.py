@@ -1,4 +1,5 @@
-"""The ring buffer of joint positions: wrap-around, windows in time order, two threads appending, speeds."""
+"""The ring buffer of joint positions: wrap-around, windows in time order, two threads appending, the speeds
+of a window."""
 
 from __future__ import annotations
 
@@ -39,15 +40,12 @@ def test_window_takes_the_last_seconds_across_the_wrap() -> None:
     assert len(history.window(100.0)[0]) == 10
 
 
-def test_empty_and_cleared() -> None:
+def test_empty() -> None:
     history = PositionHistory(seconds=1.0, rate_hz=10.0)
-    assert history.latest() is None
+    assert len(history) == 0 and history.latest() is None
     times, pulses = history.window(5.0)
     assert times.shape == (0,) and pulses.shape == (0, 6)
-    _fill(history, 3)
-    history.clear()
-    assert len(history) == 0 and history.latest() is None
-    assert history.speeds()[1].shape == (0, 6)
+    assert joint_speeds(times, pulses).shape == (0, 6)
 
 
 def test_two_threads_append_without_losing_or_tearing_samples() -> None:
@@ -76,7 +74,8 @@ def test_speeds_are_pulses_per_second() -> None:
     history = PositionHistory(seconds=10.0, rate_hz=10.0)
     for i in range(20):
         history.append(i * 0.1, [500 * i * 0.1, 0, -100 * i * 0.1, 0, 0, 0])  # 500 and -100 pulses/s
-    times, speeds = history.speeds(1.05)
+    times, pulses = history.window(1.05)
+    speeds = joint_speeds(times, pulses)
     assert len(times) == 11
     assert speeds[:, 0] == pytest.approx([500.0] * 11)
     assert speeds[:, 2] == pytest.approx([-100.0] * 11)

@@ -308,7 +308,7 @@ def test_positions_are_polled_while_jogging(sim) -> None:
 
     session, events, controller = sim.session, sim.events, sim.controller
     session.set_mode(Mode.DEBUG).result(5)
-    session.poll_positions(True)
+    session.request_positions()
     assert wait_until(lambda: session.positions.complete)
     start = session.positions.pulses[0]
     session.jog(1, JogDirection.PLUS)
@@ -317,14 +317,13 @@ def test_positions_are_polled_while_jogging(sim) -> None:
     assert wait_until(lambda: (session.positions.pulses[0] or 0) > start)
     assert session.positions.pulses[0] == round(controller.joints_pulses[0])
     assert events.of(PositionChanged)
-    session.poll_positions(False)
     # The jog itself keeps positions polled until they have stood still for a second (the clock stands).
     assert wait_until(lambda: not session.polling_positions, timeout=4)
     count = events.sent().count(b"P=J1")
     polls = events.sent().count(b"\x05")
     # The same poller thread asks 0x05 at 20 Hz: six more of them span two position periods (10 Hz).
     assert wait_until(lambda: events.sent().count(b"\x05") >= polls + 6)
-    assert events.sent().count(b"P=J1") <= count + 1  # at most the one asked as it was switched off
+    assert events.sent().count(b"P=J1") <= count + 1  # at most one queued as polling ended
 
 
 def test_connecting_again_while_connected_replaces_the_link(sim, tmp_path) -> None:

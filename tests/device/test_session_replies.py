@@ -61,9 +61,8 @@ def test_a_query_takes_its_own_answer_not_the_pollers_before_it(tmp_path) -> Non
     session, controller = bench.session, bench.controller
     try:
         with controller.lock:
-            session.poll_positions(True)
+            session.request_positions()
             assert wait_until(lambda: session.log.unanswered(value_query("J1")) >= 1)
-            session.poll_positions(False)
             session.set_value("J1", 5000)  # the poll before it is answered 0, the query after it 5000
             asked = session.query("J1")
             assert wait_until(lambda: session.log.unanswered(value_query("J1")) >= 2)

@@ -193,10 +193,9 @@ def test_polls_are_shown_or_hidden(qtbot, panel, context, tmp_path) -> None:
     # Position polls while jogging, and their answers, are polls too.
     _type(qtbot, panel, "!DEBUG")
     qtbot.waitUntil(lambda: context.session.mode is Mode.DEBUG, timeout=5000)
-    context.session.poll_positions(True)
+    context.session.request_positions()
     _wait_row(qtbot, panel, r"OUT poll   P=J6$")
     _wait_row(qtbot, panel, r"IN         J6=-?\d+$")
-    context.session.poll_positions(False)
     debug = _row_matching(panel, r"OUT user   0x14 DEBUG$")
     assert debug is not None
     panel.view.setCurrentIndex(panel.model.index(debug))
