@@ -22,7 +22,6 @@ from app.device.motion_guard import Refusal
 from app.device.position_trust import NOT_HOMED_REFUSAL, PositionTrust
 from app.device.positions import JointPositions
 from app.device.protocol import JogDirection
-from app.device.session import SessionOptions
 from app.robot.kinematics.base import CartesianAxis, Pose
 from app.robot.kinematics.orientation import abc_from_matrix, matrix_from_abc
 from app.robot.kinematics.segment import Blocked, Obstacle, follow_line, line_path
@@ -38,8 +37,6 @@ MAX_STEP_JUMP_DEG = 30.0  # a Cartesian step needing more of a joint would flip 
 LINE_CHECK_STEP_MM = 1.0  # a step's line is checked on the points of the controller's default UNIT
 REACHED_DEG = 0.01  # a step target this close counts as reached
 SETTLED_S = 1.0  # a step target not reached this long after it was sent, with the arm at rest: given up
-# Positions are polled while the session is in debug mode; the guard looks one poll period ahead.
-POSITION_PERIOD_S = 1.0 / SessionOptions().position_hz
 
 
 class JogPanel(QWidget):
@@ -396,10 +393,11 @@ class JogPanel(QWidget):
     ) -> bool:
         guard = self._context.robot.guard
         ve, de = self._speeds()
+        period = 1.0 / self._session.position_hz  # polled while it jogs: the guard looks a period ahead
         if isinstance(key.target, int):
             angle = degrees[key.target - 1]
             return angle is not None and guard.must_stop(
-                key.target, key.side, angle, ve, de, lookahead_s=POSITION_PERIOD_S
+                key.target, key.side, angle, ve, de, lookahead_s=period
             )
         # A Cartesian jog moves any joint, each in the direction it was seen to go; VE bounds its speed.
         if previous is None:
@@ -408,7 +406,7 @@ class JogPanel(QWidget):
             if now is None or before is None or now == before:
                 continue
             side = 1 if now > before else -1
-            if guard.must_stop(joint, side, now, ve, de, lookahead_s=POSITION_PERIOD_S):
+            if guard.must_stop(joint, side, now, ve, de, lookahead_s=period):
                 return True
         return False
 

@@ -11,8 +11,10 @@ from typing import Protocol
 
 import numpy as np
 
+from app.device.position_polling import STILL_S
+
 JOINT_COUNT = 6
-MIN_GAP_S = 1.0  # the session stops polling after a second at rest: a longer gap is an arm standing still
+MIN_GAP_S = STILL_S  # the session stops polling after that long at rest: a longer gap is the arm standing
 GAP_FACTOR = 3.0  # ... and so is any gap three times the usual interval between samples
 
 

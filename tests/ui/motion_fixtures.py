@@ -14,7 +14,7 @@ from round_trip import round_trip
 from app.device.events import SessionEvent, TrafficPassed
 from app.device.link import Direction, Traffic
 from app.device.messages import Mode
-from app.device.session import Session
+from app.device.session import Session, SessionOptions
 from app.device.simulator.controller import SimulatedController
 from app.robot.params.document import vendor_parameters
 from app.ui.context import StudioContext
@@ -101,12 +101,14 @@ def studio_settings(tmp_path: Path) -> Settings:
     return Settings(QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat))
 
 
-def open_studio(tmp_path: Path, settings: Settings | None = None) -> MotionStudio:
+def open_studio(
+    tmp_path: Path, settings: Settings | None = None, options: SessionOptions | None = None
+) -> MotionStudio:
     """Connected to `sim://` on a manual clock; the panels are built by the test afterwards."""
     params = vendor_parameters()
     bridge = SessionBridge()
     traffic = SentTraffic(bridge)
-    session = Session(traffic, parameters=params)
+    session = Session(traffic, options or SessionOptions(), parameters=params)
     context = StudioContext(session, bridge, settings or studio_settings(tmp_path), RobotModel(params))
     state = tmp_path / "sim"
     state.mkdir(exist_ok=True)

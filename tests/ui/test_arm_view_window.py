@@ -63,7 +63,7 @@ def test_the_view_follows_a_jog_to_the_simulators_joints(qtbot, connected) -> No
     assert abs(j2 - before[1]) > 1.0  # the jog moved J2 far enough to tell
     qtbot.waitUntil(lambda: _matches(window, controller) and not view.gliding, timeout=10_000)
     assert view.displayed_joints[0] == pytest.approx(before[0], abs=TOLERANCE_DEG)  # J1 stayed
-    assert state.text() == "Position: live"
+    qtbot.waitUntil(lambda: state.text() == "Position: live", timeout=10_000)  # (a poll thread may lag)
     # The plots pull the same readings from the session's history: J2 ends where the simulator has it.
     qtbot.waitUntil(lambda: len(window.context.session.history) > 0, timeout=5000)
     _time, pulses = window.context.session.history.latest()

@@ -12,6 +12,9 @@ from PySide6.QtGui import QKeyEvent
 from PySide6.QtWidgets import QApplication, QLineEdit, QVBoxLayout, QWidget
 
 from app.device.messages import Mode
+from app.device.position_polling import STILL_S
+from app.device.session import SessionOptions
+from app.device.simulator.clock import ManualClock
 from app.robot.kinematics.base import CartesianAxis
 from app.ui import settings as keys
 from app.ui.hold_jog import HoldState
@@ -329,7 +332,38 @@ def test_settings_keep_the_jog_mode_step_and_keyboard(qtbot, tmp_path) -> None:
         bench.close()
 
 
-def test_the_pads_positions_are_polled_until_the_arm_stands_still_not_for_ever(qtbot, studio) -> None:
-    _panel(qtbot, studio)  # in debug mode: it asked for the positions it guards jogs with, and has them
-    assert studio.session.positions.complete
-    qtbot.waitUntil(lambda: not studio.session.polling_positions, timeout=5000)  # a second of stillness
+def test_the_pads_positions_are_polled_until_the_arm_stands_still_not_for_ever(qtbot, tmp_path) -> None:
+    clock = ManualClock()  # the session's: when the positions have stood still
+    bench = open_studio(tmp_path, options=SessionOptions(clock=clock.now))
+    try:
+        _panel(qtbot, bench)  # in debug mode: it asked for the positions it guards jogs with, and has them
+        session = bench.session
+        assert session.positions.complete
+        clock.advance(0.9 * STILL_S)
+        assert session.polling_positions
+        clock.advance(0.2 * STILL_S)
+        assert not session.polling_positions  # a second of stillness
+    finally:
+        bench.close()
+
+
+def test_the_stop_before_a_limit_looks_one_of_the_sessions_poll_periods_ahead(qtbot, tmp_path) -> None:
+    bench = open_studio(tmp_path, options=SessionOptions(position_hz=2.0))  # a position every 0.5 s
+    try:
+        panel = _panel(qtbot, bench)
+        params = bench.context.robot.parameters
+        guard = bench.context.robot.guard
+        # From 171° a hold must stop at once where the next position is half a second away, not at 10 Hz.
+        assert guard.must_stop(1, +1, 171.0, params.ve, params.de, lookahead_s=0.5)
+        assert not guard.must_stop(1, +1, 171.5, params.ve, params.de, lookahead_s=0.1)
+        _move_to(qtbot, bench, 1, 171.0)
+        _press_hold(qtbot, bench, panel)
+        session = bench.session
+        bench.advance(0.05)
+        seen = session.positions.time
+        qtbot.waitUntil(lambda: session.positions.time > seen, timeout=5000)
+        qtbot.waitUntil(lambda: bench.traffic.count("J10") == 1, timeout=3000)
+        assert "soft limit" in panel.pad.message.text()
+        assert _settle(qtbot, bench)[0] < 172.0
+    finally:
+        bench.close()
