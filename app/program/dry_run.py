@@ -1,5 +1,6 @@
 """A dry run of a program for the editor's path preview: its moves' targets (joints and TCP poses) and how
-long each takes at the speed settings in force, without a controller, loops bounded by a step limit.
+long each takes at the speed settings in force, without a controller, loops bounded by a step limit (and
+where asked, a move limit, or the first move that leaves the run in a state it was in).
 
 Joint moves and point-to-point Cartesian moves are timed exactly as the simulated controller runs them
 (the VE/AC/DE trapezoid of the joint with the longest travel in pulses); straight lines and arcs are
@@ -44,6 +45,8 @@ class StopReason(Enum):
     EXIT = "exit"  # G08 EXIT
     FAULT = "fault"  # a line that cannot run (the controller would pause there)
     STEP_LIMIT = "step limit"  # still running after the step limit (a loop)
+    MOVE_LIMIT = "move limit"  # still running after the move limit
+    REPEATS = "repeats"  # back in a state it was in after an earlier move: from here it repeats itself
 
 
 @dataclass(frozen=True, slots=True)
@@ -201,6 +204,13 @@ class PreviewMachine:
     def run_file(self, slot: int) -> Program | None:
         return self.files.get(slot)
 
+    def state(self) -> tuple[object, ...]:
+        """What of the machine can change what a program does next: inputs are fixed, and the time reaches
+        a program only through the registers a clock read fills."""
+        s = self.speeds
+        return (tuple(self._registers), tuple(sorted(self._memory.items())), tuple(self.outputs),
+                (s.ve, s.ac, s.de, s.vpp, s.vp, s.unit_mm), self.params.dh.h0)  # fmt: skip
+
 
 class _Planner:
     def __init__(
@@ -357,12 +367,17 @@ def dry_run(
     files: Mapping[int, Program] | None = None,
     step_limit: int = STEP_LIMIT,
     keep_going: bool = False,
+    move_limit: int | None = None,
+    stop_on_repeat: bool = False,
 ) -> DryRun:
     """Run `program` without a controller from `start_joints` (default: the power-on angles). `kinematics`:
     the arm's (default: built from `params`; without it Cartesian moves are faults). `inputs`: the levels
     of P0–P31 (default all high). `files`: the run files FLTAB may jump to. `keep_going`: an unreachable
     target (or arc point) is recorded as a move not reached and the run goes on (the path preview marks
-    it), instead of ending the run as the controller would. Never raises for any program."""
+    it), instead of ending the run as the controller would. `move_limit`: stop after that many moves.
+    `stop_on_repeat`: stop after a move that leaves the run where an earlier one left it (the same place in
+    the program, joints and machine state): a loop that would only draw the same moves again. Never raises
+    for any program."""
     if kinematics is None:
         from app.robot.kinematics.backends import make_kinematics
 
@@ -375,6 +390,7 @@ def dry_run(
     planner.keep_going = keep_going
     interpreter = Interpreter(program, machine)
     stop, fault = StopReason.STEP_LIMIT, None
+    seen: set[tuple[object, ...]] = set()  # the states after each move, with stop_on_repeat
     while interpreter.steps < step_limit:
         machine.line = interpreter.line
         line = machine.line
@@ -412,6 +428,16 @@ def dry_run(
             stop = StopReason.FAULT
             fault = act.Fault(act.FaultKind.LINE, problem, _quote(interpreter.program, line), None, line)
             break
+        if isinstance(outcome, act.MoveJoints | act.MoveCartesian | act.MoveArc):
+            if move_limit is not None and len(planner.moves) >= move_limit:
+                stop = StopReason.MOVE_LIMIT
+                break
+            if stop_on_repeat:
+                state = (interpreter.place, planner.joints, machine.state())
+                if state in seen:
+                    stop = StopReason.REPEATS
+                    break
+                seen.add(state)
     return DryRun(tuple(planner.moves), machine.now_s, interpreter.steps, stop, fault, tuple(planner.notes),
                   tuple(machine.printed), tuple(machine.registers))  # fmt: skip
 

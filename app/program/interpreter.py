@@ -144,6 +144,12 @@ class Interpreter:
         return len(self._stack)
 
     @property
+    def place(self) -> tuple[int, int, tuple[int, ...]]:
+        """Where the run stands: the file loaded (by identity), the next instruction, the calls to return
+        from. With the machine's state it decides all that runs next (a dry run's loop test compares it)."""
+        return id(self._program), self._pc, tuple(self._stack)
+
+    @property
     def has_injected(self) -> bool:
         return bool(self._injected)
 

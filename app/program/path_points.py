@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from enum import Enum
 from types import MappingProxyType
 from typing import NamedTuple
 
@@ -13,12 +14,14 @@ import numpy as np
 
 from app.findings import Finding, Text
 from app.program.codes import SEVERITY
-from app.program.dry_run import DryRun, MoveKind, PlannedMove, dry_run
+from app.program.dry_run import DryRun, MoveKind, PlannedMove, StopReason, dry_run
 from app.program.parsed import Program
 from app.robot.kinematics.base import Kinematics, Pose
 from app.robot.params.model import RobotParameters
 
-# A preview stops after this many steps (a loop would otherwise draw the same path 100,000 times over).
+# A preview stops where a loop comes round to a state it was in, else after this many moves or steps: a loop
+# would otherwise draw the same path thousands of times over, for seconds on the worker and in the view.
+PREVIEW_MOVES = 500
 PREVIEW_STEPS = 20_000
 JOINT_STEP_DEG = 5.0  # a joint or point-to-point move is drawn with a point per this much joint travel
 JOINT_POINTS_MAX = 24  # … at most, plus its start
@@ -27,8 +30,7 @@ JOINT_POINTS_MAX = 24  # … at most, plus its start
 class PathSegment(NamedTuple):
     """One move's stretch of the TCP path: `points` (N×3, mm, base frame) from where the move starts to
     where it ends (its target, the last point); `reachable` False where the arm cannot go there (drawn
-    marked, the arm stays at the start) or a joint ends outside its soft limits. The arm view's segment
-    (`widgets/arm_path.py`), field for field."""
+    marked, the arm stays at the start) or a joint ends outside its soft limits."""
 
     kind: MoveKind
     points: np.ndarray
@@ -36,15 +38,32 @@ class PathSegment(NamedTuple):
     reachable: bool
 
 
+class PreviewCut(Enum):
+    """Why a preview ends before the program would."""
+
+    REPEATS = "repeats"  # the program came round to where it was after an earlier move: it loops from there
+    LIMIT = "limit"  # PREVIEW_MOVES moves (or PREVIEW_STEPS steps) and the program goes on
+
+
+_CUTS = {
+    StopReason.REPEATS: PreviewCut.REPEATS,
+    StopReason.MOVE_LIMIT: PreviewCut.LIMIT,
+    StopReason.STEP_LIMIT: PreviewCut.LIMIT,
+}
+
+
 @dataclass(frozen=True)
 class PathPlan:
-    """A program's preview: its segments in the order they run, the joints each line's move first takes the
-    arm to (the ghost's pose for the line), the findings, and the dry run it came from."""
+    """A program's preview: its segments in the order they first run (a move made again the same way is drawn
+    once), the joints each line's move first takes the arm to (the ghost's pose for the line), the findings,
+    the dry run it came from, and where the preview stops short of the program's end, why (None where it
+    runs to its end, an exit or a fault)."""
 
     segments: tuple[PathSegment, ...]
     targets: MappingProxyType[int, tuple[float, ...]]
     findings: tuple[Finding, ...]
     run: DryRun | None = field(default=None, repr=False)
+    cut: PreviewCut | None = None
 
 
 EMPTY_PLAN = PathPlan((), MappingProxyType({}), ())
@@ -56,14 +75,16 @@ def plan_path(
     kinematics: Kinematics,
     start_joints: Sequence[float] | None = None,
     step_limit: int = PREVIEW_STEPS,
+    move_limit: int = PREVIEW_MOVES,
 ) -> PathPlan:
     """Dry-run `program` (past unreachable targets) from `start_joints` (default: the power-on angles) and
-    turn its moves into a path. Pure computation: meant for a worker thread, with a `kinematics` of its own
-    (a backend's state is not shared between threads)."""
+    turn its moves into a path, up to where a loop repeats itself or `move_limit`. Pure computation: meant
+    for a worker thread, with a `kinematics` of its own (a backend's state is not shared between threads)."""
     start = tuple(float(v) for v in (start_joints if start_joints is not None else params.power_on_angles))
     run = dry_run(program, params, kinematics=kinematics, start_joints=start, step_limit=step_limit,
-                  keep_going=True)  # fmt: skip
+                  keep_going=True, move_limit=move_limit, stop_on_repeat=True)  # fmt: skip
     segments: list[PathSegment] = []
+    drawn: set[tuple[object, ...]] = set()  # a move run again the same way (a loop's round) is drawn once
     targets: dict[int, tuple[float, ...]] = {}
     findings: dict[tuple[str, int], Finding] = {}
     joints, here = start, _xyz(kinematics.fk(start))
@@ -72,7 +93,10 @@ def plan_path(
             continue
         points = _points(move, joints, here, kinematics)
         placed = move.reachable and move.within_limits
-        segments.append(PathSegment(move.kind, points, move.line, placed))
+        key = (move.line, move.kind, placed, points.tobytes())
+        if key not in drawn:
+            drawn.add(key)
+            segments.append(PathSegment(move.kind, points, move.line, placed))
         finding = _finding(move, params)
         if finding is not None:
             findings.setdefault((finding.code, finding.line), finding)
@@ -80,7 +104,7 @@ def plan_path(
             targets.setdefault(move.line, move.joints)
             joints, here = move.joints, points[-1]
     ordered = tuple(sorted(findings.values(), key=lambda f: (f.line, f.code)))
-    return PathPlan(tuple(segments), MappingProxyType(targets), ordered, run)
+    return PathPlan(tuple(segments), MappingProxyType(targets), ordered, run, _CUTS.get(run.stop))
 
 
 def _xyz(pose: Pose) -> np.ndarray:

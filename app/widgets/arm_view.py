@@ -27,13 +27,15 @@ from PySide6.QtGui import (
 from PySide6.QtOpenGL import QOpenGLWindow
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QSizePolicy, QToolButton, QVBoxLayout, QWidget
 
+from app.program.path_points import PathSegment
 from app.robot.kinematics.base import Kinematics
 from app.robot.kinematics.geometry import ArmGeometry
 from app.robot.params.model import JOINTS, RobotParameters
 from app.widgets import arm_colours as colours
 from app.widgets.arm_figure import ArmFigure, GhostFigure
 from app.widgets.arm_meshes import arm_shape, triad_lines
-from app.widgets.arm_path import LineStyle, PathGeometry, PathSegment, path_geometry
+from app.widgets.arm_path import PathGeometry, path_geometry
+from app.widgets.elided_label import ElidedLabel
 
 FRAME_INTERVAL_MS = 33  # the follower's timer: ~30 Hz, as the tech notes advise for software rendering
 PICK_RADIUS_PX = 8.0
@@ -42,12 +44,6 @@ _MAX_GLIDE_S = 0.25  # a new position is reached within this, or within the time
 _MIN_GLIDE_S = 0.03
 _FOV_DEG = 45.0
 _PATH_WIDTH = 1.5  # every style in one line item (told apart by colour and dashes): one draw, not four
-_PATH_COLOURS = {
-    LineStyle.DASHED: colours.PATH_DASHED,
-    LineStyle.SOLID: colours.PATH_SOLID,
-    LineStyle.ARC: colours.PATH_ARC,
-    LineStyle.UNREACHABLE: colours.PATH_UNREACHABLE,
-}
 
 
 class CameraPreset(Enum):
@@ -134,7 +130,8 @@ def create_gl_view(holder: QWindow) -> GLArmScene:
 
 class ArmView(QWidget):
     """`set_kinematics(kin, params)` builds the arm; `set_joints(degrees)` moves it (gliding there on a ~30 Hz
-    timer); `set_ghost(degrees | None)`; `set_path(segments)` (see `PathSegment`); `set_camera(preset)` and
+    timer); `set_ghost(degrees | None)`; `set_path(path, note)` (a `PathGeometry`, or `PathSegment`s to
+    make one of); `set_camera(preset)` and
     `fit()`. `point_clicked(line)` when a path target is clicked. Without OpenGL the view is a label that
     says why (`gl_available` False) and every method still accepts its calls."""
 
@@ -164,6 +161,8 @@ class ArmView(QWidget):
         self._timer.setInterval(frame_interval_ms)
         self._timer.timeout.connect(self._glide)
         self._label: QLabel | None = None
+        self.path_note = ElidedLabel(min_chars=4)  # in the camera bar, where there is one
+        self.path_note.setObjectName("arm_path_note")
         self._gl: GLArmScene | None = None
         self._container: QWidget | None = None
         problem = opengl_problem()
@@ -297,29 +296,22 @@ class ArmView(QWidget):
     def ghost_joints(self) -> tuple[float, ...] | None:
         return self._ghost_joints
 
-    def set_path(self, segments: Iterable[PathSegment | tuple]) -> None:
-        """The path preview: each move as (kind, N×3 points in mm, program line, reachable); [] clears it."""
-        self._path = path_geometry(segments)
-        if self._gl is None:
-            return
+    def set_path(self, path: PathGeometry | Iterable[PathSegment | tuple], note: str = "") -> None:
+        """The path preview: its geometry as made on the preview's worker (nothing left to compute here), or
+        its moves as (kind, N×3 points in mm, program line, reachable); [] clears it. `note` is shown beside
+        the camera buttons (where the preview stops short of the program's end, say)."""
+        self._path = path if isinstance(path, PathGeometry) else path_geometry(path)
+        self.path_note.setText(note)
         if self._path_lines is not None:
-            styled = [(style, p) for style, p in self._path.pieces.items() if p is not None and len(p)]
-            if styled:
-                points = np.concatenate([p for _, p in styled]).astype(np.float32)
-                rgba = np.concatenate(
-                    [np.tile(np.asarray(_PATH_COLOURS[s], np.float32), (len(p), 1)) for s, p in styled]
-                )
-                self._path_lines.setData(pos=points, color=rgba)
+            if len(self._path.line_points):
+                self._path_lines.setData(pos=self._path.line_points, color=self._path.line_colours)
                 self._path_lines.setVisible(True)
             else:
                 self._path_lines.setVisible(False)
         if self._targets is not None:
             if len(self._path.targets):
-                rgba = np.array(
-                    [colours.TARGET if ok else colours.PATH_UNREACHABLE for ok in self._path.reachable],
-                    dtype=np.float32,
-                )
-                self._targets.setData(pos=self._path.targets.astype(np.float32), color=rgba)
+                targets = self._path.targets.astype(np.float32)
+                self._targets.setData(pos=targets, color=self._path.target_colours)
                 self._targets.setVisible(True)
             else:
                 self._targets.setVisible(False)
@@ -414,13 +406,12 @@ class ArmView(QWidget):
         fit.clicked.connect(self.fit)
         row.addWidget(fit)
         self.camera_buttons[None] = fit
-        row.addStretch(1)
+        row.addSpacing(6)
+        row.addWidget(self.path_note, 1)  # beside the buttons: no line taller for it
         return bar
 
     def _show_unavailable(self, problem: str) -> None:
-        text = self.tr(
-            "3D view unavailable: OpenGL {problem}"
-        )
+        text = self.tr("3D view unavailable: OpenGL {problem}")
         label = QLabel(text.format(problem=problem), self)
         label.setWordWrap(True)
         label.setAlignment(Qt.AlignmentFlag.AlignCenter)

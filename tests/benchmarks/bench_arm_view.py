@@ -1,10 +1,13 @@
 """Benchmarks of the 3D arm view at 800×600 on the display (Xvfb: Mesa's software OpenGL): frames per second
-with a new position every frame, and the share of one core while it follows an arm moving at 30 Hz."""
+with a new position every frame, the share of one core while it follows an arm moving at 30 Hz, and the path
+preview of a program that loops forever: the GUI thread's work per plan, a plan's time from start to drawn."""
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
+import statistics
 import time
 
 import numpy as np
@@ -12,6 +15,8 @@ from harness import benchmark
 from PySide6.QtCore import QCoreApplication, QEventLoop, Qt, QTimer
 from PySide6.QtWidgets import QApplication
 
+from app.editor.path_preview import PathPreview
+from app.editor.program_editor import ProgramEditor
 from app.program.dry_run import MoveKind
 from app.robot.kinematics import make_kinematics
 from app.robot.params.document import vendor_parameters
@@ -20,6 +25,10 @@ from app.widgets.arm_view import ArmView, CameraPreset
 FPS_SECONDS = 3.0
 FOLLOW_SECONDS = 5.0
 FOLLOW_HZ = 30.0
+PLANS = 7
+# Never twice in the same place (J2 creeps on): the preview stops at PREVIEW_MOVES moves, each one drawn (some
+# 7,000 points). Before the cap it planned 20,000 steps: 10,000 moves, seconds of geometry on the GUI thread.
+FOREVER = "G08 A:\nG00 J1'37 J4'31\nG00 J1'-30 J2'0.1\nG08 AJMP A\n"
 
 
 def _application() -> QApplication:
@@ -131,3 +140,64 @@ def arm_view_cpu_30hz() -> float:
         view.close()
         view.deleteLater()
         app.processEvents()
+
+
+@functools.cache
+def _plan_figures() -> tuple[float, float]:
+    """The GUI thread's CPU time (ms) a plan of FOREVER costs, from `plan_now` to the plan handed to the view,
+    beyond what the event loop costs waiting as long with nothing to do (Qt's and X's own wake-ups: ~1 % of
+    a core here); and the plan's wall time (ms). Medians. CPU time leaves out the worker and the GUI thread's
+    waits for the GIL; the frame that draws the new path is not counted (a frame costs as much at any
+    change of the view, plan or not)."""
+    app = _application()
+    view = _view()
+    params = vendor_parameters()
+    editor = ProgramEditor()
+    editor.set_parameters(params)
+    editor.set_text(FOREVER)
+    preview = PathPreview(view, params)
+    loop = QEventLoop()
+    preview.planned.connect(loop.quit)
+    preview.set_editor(editor)  # the first plan, at once
+    loop.exec()
+    if len(preview.plan.segments) < 400 or not len(preview.geometry.line_points):
+        raise RuntimeError(f"the plan has {len(preview.plan.segments)} moves, not the move limit")
+    swapped = [0]
+
+    def count() -> None:
+        swapped[0] += 1
+
+    view.gl_widget.frameSwapped.connect(count)
+    cpu, idle, wall = [], [], []
+    try:
+        for _ in range(PLANS):
+            seen = swapped[0]
+            t_cpu, t_wall = time.thread_time(), time.perf_counter()
+            preview.plan_now()
+            loop.exec()
+            cpu.append(time.thread_time() - t_cpu)
+            wall.append(time.perf_counter() - t_wall)
+            while swapped[0] == seen:  # the frame of the new path, outside the measure
+                app.processEvents(QEventLoop.ProcessEventsFlag.AllEvents, 5)
+            t_cpu = time.thread_time()
+            QTimer.singleShot(round(1000 * wall[-1]), loop.quit)
+            loop.exec()
+            idle.append(time.thread_time() - t_cpu)
+        gui = statistics.median(cpu) - statistics.median(idle)
+        return 1000 * gui, 1000 * statistics.median(wall)
+    finally:
+        preview.set_editor(None)
+        view.close()
+        view.deleteLater()
+        editor.deleteLater()
+        app.processEvents()
+
+
+@benchmark("path_preview_gui_ms", "ms of GUI-thread CPU per plan", "< 10")
+def path_preview_gui_ms() -> float:
+    return _plan_figures()[0]
+
+
+@benchmark("path_preview_plan_ms", "ms from edit pause to path drawn", "< 1500")
+def path_preview_plan_ms() -> float:
+    return _plan_figures()[1]

@@ -17,8 +17,10 @@ from app.editor.path_preview import PathPreview
 from app.editor.problems_panel import ProblemsPanel
 from app.editor.program_editor import ProgramEditor
 from app.program.dry_run import MoveKind
+from app.program.path_points import PREVIEW_MOVES
 from app.robot.params.document import vendor_parameters
 from app.ui.robot_model import RobotModel
+from app.widgets.arm_path import PathGeometry
 
 DATA = Path(__file__).parents[1] / "program" / "data"
 OUT_OF_REACH = (
@@ -36,11 +38,12 @@ class RecordingView(QObject):
 
     def __init__(self) -> None:
         super().__init__()
-        self.segments: list = []
+        self.path = PathGeometry()
+        self.note = ""
         self.ghost: tuple[float, ...] | None = None
 
-    def set_path(self, segments: Sequence) -> None:
-        self.segments = list(segments)
+    def set_path(self, path: PathGeometry, note: str) -> None:
+        self.path, self.note = path, note
 
     def set_ghost(self, degrees: Sequence[float] | None) -> None:
         self.ghost = None if degrees is None else tuple(degrees)
@@ -75,7 +78,8 @@ def _xyz(robot: RobotModel, joints: Sequence[float]) -> np.ndarray:
 
 def test_the_vendors_arc_has_its_points_where_the_robot_model_puts_them(qtbot, editor, robot) -> None:
     preview, view = _preview(qtbot, editor, robot, (DATA / "vendor_arc.txt").read_text(encoding="utf-8"))
-    line, arc = view.segments
+    line, arc = preview.plan.segments
+    assert view.path.lines == (1, 4)  # the view is handed the geometry, made on the worker
     moves = preview.plan.run.moves
     assert (line.kind, line.line, arc.kind, arc.line) == (MoveKind.LINE, 1, MoveKind.ARC, 4)
     start = _xyz(robot, vendor_parameters().power_on_angles)
@@ -115,17 +119,17 @@ def test_an_unreachable_target_is_marked_and_listed_in_the_problems_panel(qtbot,
     problems = ProblemsPanel()
     qtbot.addWidget(problems)
     problems.set_editor(editor)
-    _, view = _preview(qtbot, editor, robot, OUT_OF_REACH)
+    preview, _ = _preview(qtbot, editor, robot, OUT_OF_REACH)
     qtbot.waitUntil(lambda: editor.live_check.current, timeout=10_000)
-    placed = [(s.line, s.kind, s.reachable) for s in view.segments]
+    placed = [(s.line, s.kind, s.reachable) for s in preview.plan.segments]
     assert placed == [
         (1, MoveKind.POINT_TO_POINT, True),
         (2, MoveKind.LINE, False),
         (3, MoveKind.JOINT, False),  # J2 ends outside its soft limits
         (4, MoveKind.JOINT, True),
     ]
-    missed = view.segments[1]
-    assert np.allclose(missed.points[0], view.segments[0].points[-1])  # the arm stays where it was
+    missed = preview.plan.segments[1]
+    assert np.allclose(missed.points[0], preview.plan.segments[0].points[-1])  # the arm stays where it was
     assert missed.points[-1][0] == pytest.approx(3000)
     assert {("P017", 2), ("P010", 3)} <= _listed(problems)
     assert [(f.code, f.line) for f in editor.findings].count(("P017", 2)) == 1  # the checker's, or ours: once
@@ -134,15 +138,15 @@ def test_an_unreachable_target_is_marked_and_listed_in_the_problems_panel(qtbot,
 
 
 def test_an_edit_is_planned_again_after_the_pause(qtbot, editor, robot) -> None:
-    preview, view = _preview(qtbot, editor, robot, "G00 J1=30\n")
-    assert [s.line for s in view.segments] == [1]
+    preview, _ = _preview(qtbot, editor, robot, "G00 J1=30\n")
+    assert [s.line for s in preview.plan.segments] == [1]
     cursor = editor.view.textCursor()
     cursor.movePosition(QTextCursor.MoveOperation.End)
     cursor.insertText("G00 J1=0\n")
     assert not preview.current
     qtbot.waitUntil(lambda: preview.current and not preview.pending, timeout=10_000)
-    assert [s.line for s in view.segments] == [1, 2]
-    assert np.allclose(view.segments[1].points[-1], _xyz(robot, vendor_parameters().power_on_angles))
+    assert [s.line for s in preview.plan.segments] == [1, 2]
+    assert np.allclose(preview.plan.segments[1].points[-1], _xyz(robot, vendor_parameters().power_on_angles))
 
 
 def test_in_the_window_the_arm_view_draws_the_targets_and_a_click_selects_the_line(qtbot, window) -> None:
@@ -178,3 +182,56 @@ def test_a_point_taught_without_a_program_tab_stands_as_the_ghost(qtbot, robot) 
     preview = PathPreview(view, robot.parameters, debounce_ms=20)
     preview.show_taught((10.0, -20.0, -60.0, 0.0, -90.0, 0.0))
     assert view.ghost == (10.0, -20.0, -60.0, 0.0, -90.0, 0.0)
+
+
+def test_a_looping_program_is_previewed_once_round_and_the_view_says_so(qtbot, editor, robot) -> None:
+    loop = "G08 A:\nG00 J1=30 J2=10\nG00 J1=-30\nG08 AJMP A\n"
+    preview, view = _preview(qtbot, editor, robot, loop)
+    assert [s.line for s in preview.plan.segments] == [2, 3, 2]  # 10,000 moves (seconds of work) before
+    assert view.path.lines == (2, 3, 2)
+    assert view.note == "Path preview: 3 moves, then the program repeats itself"
+    editor.set_text("G08 A:\nG00 J1'1\nG08 AJMP A\n")  # never the same state twice: cut at the limit
+    qtbot.waitUntil(lambda: preview.current and not preview.pending, timeout=10_000)
+    assert len(view.path.lines) == PREVIEW_MOVES
+    assert view.note == f"Path preview: the first {PREVIEW_MOVES} moves"
+    editor.set_text("G00 J1=30\n")
+    qtbot.waitUntil(lambda: preview.current and not preview.pending, timeout=10_000)
+    assert view.note == ""
+
+
+def test_an_edit_while_the_view_is_hidden_withdraws_the_dry_runs_findings_till_it_is_shown(
+    qtbot, editor, robot
+) -> None:
+    preview, view = _preview(qtbot, editor, robot, OUT_OF_REACH)
+    assert ("P010", 3) in _codes(editor)
+    preview.set_active(False)  # the Arm dock hidden: no dry run
+    editor.view.go_to(1, 1)
+    editor.view.textCursor().insertText("G07 VP=50\n")  # every line one down
+    qtbot.waitUntil(lambda: editor.live_check.current, timeout=10_000)
+    assert not any(code == "P010" for code, _ in _codes(editor))  # not left at line 3, which moved
+    preview.set_active(True)
+    qtbot.waitUntil(lambda: preview.current and not preview.pending, timeout=10_000)
+    assert ("P010", 4) in _codes(editor)
+    assert view.path.lines == (2, 3, 4, 5)
+
+
+def test_the_preview_starts_where_it_is_told_the_arm_stands_read_at_each_plan(qtbot, editor, robot) -> None:
+    here: list[tuple[float, ...] | None] = [None]
+    view = RecordingView()
+    preview = PathPreview(view, robot.parameters, editor, debounce_ms=20, start_joints=lambda: here[0])
+    editor.set_parameters(robot.parameters)
+    editor.set_text("G00 J1'10\n")
+    preview.set_editor(editor)
+    qtbot.waitUntil(lambda: preview.current and not preview.pending, timeout=10_000)
+    power_on = vendor_parameters().power_on_angles
+    assert preview.plan.targets[1][0] == pytest.approx(power_on[0] + 10)  # nothing known: the power-on pose
+    here[0] = (20.0, 5.0, -80.0, 0.0, -90.0, 0.0)
+    assert preview.current  # a new position alone plans nothing
+    editor.view.textCursor().insertText(" ")
+    qtbot.waitUntil(lambda: preview.current and not preview.pending, timeout=10_000)
+    assert preview.plan.targets[1] == pytest.approx((30.0, 5.0, -80.0, 0.0, -90.0, 0.0))
+    assert np.allclose(preview.plan.segments[0].points[0], _xyz(robot, here[0]))
+
+
+def _codes(editor: ProgramEditor) -> set[tuple[str, int]]:
+    return {(f.code, f.line) for f in editor.findings}

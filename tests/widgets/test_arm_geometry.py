@@ -6,13 +6,15 @@ import numpy as np
 import pytest
 
 from app.program.dry_run import MoveKind
+from app.program.path_points import PathSegment
 from app.robot.kinematics import make_kinematics
 from app.robot.kinematics.geometry import ArmGeometry
 from app.robot.params.document import vendor_parameters
 from app.robot.params.model import JointLimit
+from app.widgets import arm_colours
 from app.widgets.arm_colours import LimitState, limit_state
 from app.widgets.arm_meshes import arm_shape, link_boxes, local_offsets
-from app.widgets.arm_path import LineStyle, PathSegment, dashes, path_geometry
+from app.widgets.arm_path import PATH_COLOURS, LineStyle, dashes, many_dashes, pairs, path_geometry
 
 PARAMS = vendor_parameters()
 KIN = make_kinematics(PARAMS)
@@ -77,3 +79,29 @@ def test_path_segments_are_sorted_into_styles_with_their_targets():
     assert geometry.reachable == (True, True, True, False)
     assert np.allclose(geometry.targets, [b, arc[-1], d, d + 50])
     assert path_geometry([]).targets.shape == (0, 3)
+
+
+def test_the_dashes_of_many_moves_start_afresh_at_each_move():
+    first = np.array([[0.0, 0.0, 0.0], [30.0, 0.0, 0.0]])
+    second = np.array([[100.0, 0.0, 0.0], [100.0, 15.0, 0.0], [100.0, 30.0, 0.0]])
+    pieces = many_dashes([first, np.zeros((1, 3)), second], dash=10.0)
+    expected = [
+        [0, 0, 0], [10, 0, 0], [20, 0, 0], [30, 0, 0], [100, 0, 0], [100, 10, 0], [100, 20, 0], [100, 30, 0]
+    ]  # fmt: skip
+    assert np.allclose(pieces, expected)
+    assert pairs([first, second]).tolist() == [
+        [0, 0, 0], [30, 0, 0], [100, 0, 0], [100, 15, 0], [100, 15, 0], [100, 30, 0]
+    ]  # fmt: skip
+
+
+def test_the_geometry_holds_the_arrays_the_view_draws_as_they_are():
+    a, b, c = np.array([[0, 0, 0], [100, 0, 0], [100, 100, 0]], dtype=float)
+    geometry = path_geometry(
+        [(MoveKind.LINE, np.array([a, b]), 1, True), (MoveKind.LINE, np.array([b, c]), 2, False)]
+    )
+    assert geometry.line_points.dtype == np.float32 and geometry.line_colours.dtype == np.float32
+    assert geometry.line_points.tolist() == [[0, 0, 0], [100, 0, 0], [100, 0, 0], [100, 100, 0]]
+    solid, unreachable = PATH_COLOURS[LineStyle.SOLID], PATH_COLOURS[LineStyle.UNREACHABLE]
+    assert np.allclose(geometry.line_colours, [solid, solid, unreachable, unreachable])
+    targets = [arm_colours.TARGET, arm_colours.PATH_UNREACHABLE]
+    assert np.allclose(geometry.target_colours, targets)
