@@ -5,6 +5,7 @@ being edited; the main window only lays them out."""
 from __future__ import annotations
 
 import time
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QObject, Qt, QTimer, Slot
@@ -83,6 +84,14 @@ class ArmFollower(QObject):
             self._shown = positions.pulses
         self._show_state(positions.complete, positions.stale_since)
 
+    def known_joints(self) -> tuple[float, ...] | None:
+        """Where the session last read the arm (°, J1…J6), None until all six are known: where the path
+        preview starts (stale or live: the last place known beats the power-on pose)."""
+        positions = self._context.session.positions
+        if not positions.complete:
+            return None
+        return tuple(float(d) for d in positions.degrees(self._context.robot.parameters) if d is not None)
+
     def _show_state(self, known: bool, stale_since: float | None) -> None:
         if not known:
             text = self.tr("Position: not read from the controller")
@@ -109,7 +118,9 @@ class MonitorViews(QObject):
         self.arm_view = self.arm_panel.view
         self.follower = ArmFollower(context, self.arm_panel, self)
         self.plot = PulsePlot(context.session.history, window)
-        self.preview = PathPreview(self.arm_view, context.robot.parameters, self)
+        self.preview = PathPreview(
+            self.arm_view, context.robot.parameters, self, start_joints=self.follower.known_joints
+        )
         right, bottom = Qt.DockWidgetArea.RightDockWidgetArea, Qt.DockWidgetArea.BottomDockWidgetArea
         self.arm_dock = self._add_dock(self.tr("Arm"), "arm_dock", self.arm_panel, right)
         self.plot_dock = self._add_dock(self.tr("Plots"), "plot_dock", self.plot, bottom)
@@ -123,6 +134,8 @@ class MonitorViews(QObject):
         window.documents.current_changed.connect(self._follow_document)
         window.position_panel.teach.point_taught.connect(self.preview.show_taught)
         self.arm_view.software_renderer_wanted.connect(self._use_software_opengl)
+        self.plot.exported.connect(self._on_plot_exported)
+        self.plot.export_failed.connect(self._on_plot_export_failed)
         self.camera_menu = self._camera_menu()
         self._share_parameters()
         self._follow_document(None)
@@ -162,11 +175,18 @@ class MonitorViews(QObject):
         self.arm_view.fit()
 
     @Slot()
-    @Slot()
     def _use_software_opengl(self) -> None:
         self._window.context.settings.set(keys.SOFTWARE_OPENGL, True)
         self.arm_view.software_button.setEnabled(False)
         self.arm_view.software_button.setText(self.tr("The software renderer is used from the next start"))
+
+    @Slot(object)
+    def _on_plot_exported(self, path: Path) -> None:
+        self._window.statusBar().showMessage(self.tr("Plot exported to {file}").format(file=path), 15_000)
+
+    @Slot(str)
+    def _on_plot_export_failed(self, reason: str) -> None:
+        self._window.statusBar().showMessage(reason, 30_000)  # it names the file and the error
 
     def _share_parameters(self) -> None:
         params = self._window.context.robot.parameters

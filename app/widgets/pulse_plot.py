@@ -3,8 +3,8 @@
 `PulsePlot(history)` draws what `history.window(seconds)` returns (times in the session's monotonic
 seconds, pulses (N, 6)) at 20 Hz while it is shown. The x axis is the local clock. The API for the
 window: `set_history`, `set_limits` (pulses, from `limits_in_pulses(params)`), `set_window_minutes`,
-`set_paused`, `set_joint_visible`, `set_view`, `export_csv`, `export_png`; `exported(Path)` and
-`export_failed(str)` tell how an export ended.
+`set_paused`, `set_joint_visible`, `set_view`, `export_csv`, `export_png` (written by `pulse_export`);
+`exported(Path)` and `export_failed(str)` tell how an export ended.
 """
 
 from __future__ import annotations
@@ -17,13 +17,11 @@ from pathlib import Path
 
 import numpy as np
 import pyqtgraph as pg
-from pyqtgraph.exporters import ImageExporter
 from PySide6.QtCore import QPointF, Qt, QTimer, Signal, Slot
-from PySide6.QtGui import QColor, QHideEvent, QIcon, QImage, QPalette, QPixmap, QShowEvent
+from PySide6.QtGui import QColor, QHideEvent, QIcon, QPalette, QPixmap, QShowEvent
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
-    QFileDialog,
     QGraphicsItem,
     QGraphicsScene,
     QGraphicsView,
@@ -38,7 +36,7 @@ from PySide6.QtWidgets import (
 
 from app.device.position_history import joint_speeds
 from app.robot.params.model import RobotParameters
-from app.widgets.background import BackgroundCall, Outcome
+from app.widgets.pulse_export import PlotExport
 from app.widgets.pulse_series import (
     JOINT_COUNT,
     PulseSource,
@@ -49,7 +47,6 @@ from app.widgets.pulse_series import (
     nearest,
     peak_decimate,
     wall_time_text,
-    write_csv,
 )
 
 REFRESH_HZ = 20
@@ -135,8 +132,9 @@ class PulsePlot(QWidget):
         self._shown_key: tuple[int, float] | None = None
         self._stale: set[PlotView] = set()  # views whose curves lag the samples (drawn when shown)
         self._cursor_x: float | None = None
-        self._saver = BackgroundCall("plot-export", self)
-        self._saver.finished.connect(self._on_saved)
+        self.export = PlotExport(self)
+        self.export.exported.connect(self.exported)
+        self.export.export_failed.connect(self.export_failed)
 
         self._timer = QTimer(self)
         self._timer.setInterval(round(1000 / REFRESH_HZ))
@@ -238,9 +236,8 @@ class PulsePlot(QWidget):
         self.follow_button = QPushButton(self.tr("Follow"), self)
         self.follow_button.setCheckable(True)
         self.follow_button.setChecked(True)
-        self.follow_button.setToolTip(
-            self.tr("Keep the newest samples in view (zooming or panning stops it)")
-        )
+        follow_tip = self.tr("Keep the newest samples in view (zooming or panning stops it)")
+        self.follow_button.setToolTip(follow_tip)
         self.follow_button.toggled.connect(self.set_following)
 
         self.csv_button = QPushButton(self.tr("CSV…"), self)
@@ -266,13 +263,8 @@ class PulsePlot(QWidget):
 
         controls = QHBoxLayout()
         controls.setContentsMargins(0, 0, 0, 0)
-        for widget in (
-            self.window_box,
-            self.pause_button,
-            self.follow_button,
-            self.csv_button,
-            self.png_button,
-        ):
+        buttons = (self.pause_button, self.follow_button, self.csv_button, self.png_button)
+        for widget in (self.window_box, *buttons):
             controls.addWidget(widget)
         controls.addStretch(1)
 
@@ -548,17 +540,11 @@ class PulsePlot(QWidget):
     # --- export -----------------------------------------------------------------------------------------
     def choose_csv_file(self) -> Path | None:
         """Asks where to save the CSV; tests replace it on the instance."""
-        path, _ = QFileDialog.getSaveFileName(
-            self, self.tr("Export the visible samples"), "joint-pulses.csv", self.tr("CSV files (*.csv)")
-        )
-        return Path(path) if path else None
+        return self.export.choose_csv_file()
 
     def choose_png_file(self) -> Path | None:
         """Asks where to save the PNG; tests replace it on the instance."""
-        path, _ = QFileDialog.getSaveFileName(
-            self, self.tr("Export the plot as an image"), "joint-pulses.png", self.tr("PNG images (*.png)")
-        )
-        return Path(path) if path else None
+        return self.export.choose_png_file()
 
     def export_csv(self, path: Path | None = None) -> bool:
         """Writes the visible samples (time, J1…J6) on a worker; False when nothing was started."""
@@ -566,33 +552,14 @@ class PulsePlot(QWidget):
         if path is None:
             return False
         times, pulses = self.visible_samples()
-        times, pulses = times.copy(), pulses.copy()
-        offset = self.wall_offset
-        return self._start_save(lambda: write_csv(path, times, pulses, offset))
+        return self.export.save_csv(path, times, pulses, self.wall_offset)
 
     def export_png(self, path: Path | None = None) -> bool:
-        """Renders the plot as shown (here, as Qt needs) and saves it on a worker."""
+        """The plot as shown, as a PNG image written on a worker; False when nothing was started."""
         path = path if path is not None else self.choose_png_file()
         if path is None:
             return False
-        exporter = ImageExporter(self._plots[self.view].getPlotItem())
-        exporter.parameters()["antialias"] = False  # as on the screen (and 1 px lines stay their colour)
-        image = exporter.export(toBytes=True)
-        assert isinstance(image, QImage)
-        return self._start_save(lambda: _save_image(image, path))
-
-    def _start_save(self, fn: Callable[[], Path]) -> bool:
-        if not self._saver.start(fn):
-            self.export_failed.emit(self.tr("An export is still being written."))
-            return False
-        return True
-
-    @Slot(object)
-    def _on_saved(self, outcome: Outcome) -> None:
-        if outcome.error is not None:
-            self.export_failed.emit(self.tr("Could not save: {reason}").format(reason=outcome.error))
-        else:
-            self.exported.emit(outcome.value)
+        return self.export.save_png(path, self._plots[self.view].getPlotItem())
 
     # --- reactions --------------------------------------------------------------------------------------
     @Slot(int)
@@ -630,9 +597,3 @@ def _reading(value: float) -> str:
         return "—"
     number = round(float(value), 1)
     return str(int(number)) if number.is_integer() else f"{number:.1f}"
-
-
-def _save_image(image: QImage, path: Path) -> Path:
-    if not image.save(str(path), "PNG"):
-        raise OSError(f"{path} could not be written")
-    return path

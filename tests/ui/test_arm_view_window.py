@@ -183,3 +183,37 @@ def test_a_point_just_taught_stands_as_the_ghost_until_the_cursor_moves(qtbot, c
     qtbot.waitUntil(lambda: preview.current and not preview.pending, timeout=10_000)
     editor.go_to(1, 2)
     assert view.ghost_joints == pytest.approx(taught, abs=TOLERANCE_DEG)
+
+
+def test_the_path_preview_starts_where_the_session_last_read_the_arm(qtbot, connected) -> None:
+    window, controller = connected
+    window.docks["arm_dock"].raise_()  # the preview plans while the view can be seen
+    _jog(qtbot, controller, window, 2, 1.0)
+    session = window.context.session
+    qtbot.waitUntil(lambda: abs((session.positions.pulses[1] or 0) - controller.joints_pulses[1]) <= 1)
+    here = tuple(controller.joints_deg)
+    assert abs(here[1] - window.context.robot.parameters.power_on_angles[1]) > 1.0
+    editor = window.documents.current_editor()
+    editor.set_text("G00 J1'10\n")  # relative: from where the arm stands, not from the power-on pose
+    preview = window.monitor.preview
+    qtbot.waitUntil(
+        lambda: preview.current and not preview.pending and bool(preview.plan.segments), timeout=10_000
+    )
+    target = preview.plan.targets[1]
+    assert target == pytest.approx((here[0] + 10, *here[1:]), abs=TOLERANCE_DEG)
+    pose = window.context.robot.kinematics.fk(here)
+    assert preview.plan.segments[0].points[0] == pytest.approx((pose.x, pose.y, pose.z), abs=1e-3)
+
+
+def test_the_arm_view_says_where_the_path_preview_of_a_loop_stops(qtbot, window) -> None:
+    window.docks["arm_dock"].raise_()
+    editor = window.documents.current_editor()
+    editor.set_text("G08 A:\nG00 J1=30 J2=10\nG00 J1=-30\nG08 AJMP A\n")
+    preview = window.monitor.preview
+    qtbot.waitUntil(
+        lambda: preview.current and not preview.pending and bool(preview.plan.segments), timeout=10_000
+    )
+    note = window.monitor.arm_view.path_note
+    assert note.text() == "Path preview: 3 moves, then the program repeats itself"
+    if window.monitor.arm_view.gl_available:
+        assert note.isVisible()
