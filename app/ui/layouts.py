@@ -1,20 +1,20 @@
 """The named dock layouts (Jog and teach, Program, Monitor): their defaults, switching between them one click
-apart, each remembered as it was last left, and Reset layout."""
+apart, each remembered as it was last left, and Reset layout; a dock opened from a menu comes in front."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from enum import Enum
 
-from PySide6.QtCore import QByteArray, QObject, QSize, Qt, Slot
+from PySide6.QtCore import QByteArray, QCoreApplication, QEvent, QObject, QSize, Qt, Slot
 from PySide6.QtGui import QAction, QActionGroup
-from PySide6.QtWidgets import QDockWidget, QFrame, QMainWindow, QScrollArea, QWidget
+from PySide6.QtWidgets import QDockWidget, QFrame, QMainWindow, QScrollArea, QTabBar, QWidget
 
 from app.ui import settings as keys
 from app.ui.settings import Settings
 
 # Bump when docks are added or renamed, or a default changes, so that an old saved state is not applied.
-LAYOUT_VERSION = 7
+LAYOUT_VERSION = 8
 
 # The window at its first start (no saved geometry), unless the screen's free area is smaller.
 FIRST_SIZE = QSize(1280, 800)
@@ -47,25 +47,32 @@ class Arrangement:
 # Sized for a 1366x768 laptop (about 626 px between the toolbar and the status bar): the left column takes
 # the full height (the window's corners), the console spans below the workspace and the right column, and no
 # column holds more than one panel's height; the others wait one tab click away, each in its scroll area.
-# Monitor shows the arm (the right column's height) and the plots (bottom, before the console) at once.
+# Monitor shows the arm (the right column's height) and the plots (bottom, before the console) at once;
+# elsewhere the plots wait in the right column, the bottom there being too low for their time axis.
 DEFAULTS: dict[Layout, Arrangement] = {
     Layout.JOG_AND_TEACH: Arrangement((
         (Area.LeftDockWidgetArea, ("jog_dock",), 500),
-        (Area.RightDockWidgetArea,
-         ("position_dock", "speed_dock", "device_dock", "safety_dock", "slots_dock", "arm_dock"), 430),
-        (Area.BottomDockWidgetArea, ("console_dock", "problems_dock", "plot_dock"), 190),
+        (Area.RightDockWidgetArea, ("position_dock", "speed_dock", "device_dock", "safety_dock", "slots_dock",
+                                    "arm_dock", "plot_dock"), 430),
+        (Area.BottomDockWidgetArea, ("console_dock", "problems_dock"), 190),
     )),
     Layout.PROGRAM: Arrangement((
         (Area.RightDockWidgetArea, ("device_dock", "slots_dock", "position_dock", "jog_dock", "speed_dock",
-                                    "safety_dock", "arm_dock"), 420),
-        (Area.BottomDockWidgetArea, ("problems_dock", "console_dock", "plot_dock"), 220),
+                                    "safety_dock", "arm_dock", "plot_dock"), 420),
+        (Area.BottomDockWidgetArea, ("problems_dock", "console_dock"), 220),
     )),
     Layout.MONITOR: Arrangement((
         (Area.LeftDockWidgetArea, ("device_dock", "position_dock", "speed_dock", "jog_dock"), 330),
         (Area.RightDockWidgetArea, ("arm_dock", "safety_dock", "slots_dock"), 430),
-        (Area.BottomDockWidgetArea, ("plot_dock", "console_dock", "problems_dock"), 260),
+        (Area.BottomDockWidgetArea, ("plot_dock", "console_dock", "problems_dock"), 270),
     )),
 }  # fmt: skip
+
+
+def _scroll_home(dock: QDockWidget) -> None:
+    area = dock.widget()
+    if isinstance(area, QScrollArea):
+        area.horizontalScrollBar().setValue(0)
 
 
 def scrolling(panel: QWidget) -> QScrollArea:
@@ -115,6 +122,12 @@ class LayoutSwitcher(QObject):
         self.reset_action.setObjectName("layout_reset")
         self.reset_action.setToolTip(self.tr("Put the panels of this layout back where they were at first"))
         self.reset_action.triggered.connect(self.reset)
+        for dock in docks.values():
+            # Shown again from a menu (View, Slots), a closed dock goes back to its tab group: in front of it.
+            dock.toggleViewAction().triggered.connect(lambda shown, d=dock: d.raise_() if shown else None)
+            # A panel wider than its dock scrolls; each time it comes in front it starts at its left edge, so
+            # a button is where it was the last time (a click on J1+ never lands on what scrolled there).
+            dock.visibilityChanged.connect(lambda shown, d=dock: _scroll_home(d) if shown else None)
         try:
             self.current = Layout(settings.get(keys.CURRENT_LAYOUT))
         except ValueError:
@@ -141,6 +154,7 @@ class LayoutSwitcher(QObject):
     def reset(self) -> None:
         self._settings.set(keys.LAYOUT_STATES[self.current.value], b"")
         self.apply_default(self.current)
+        self._drop_retired_tab_bars()
 
     def _show(self, layout: Layout) -> None:
         self.current = layout
@@ -148,6 +162,16 @@ class LayoutSwitcher(QObject):
         state = self._settings.get(keys.LAYOUT_STATES[layout.value])
         if not state or not self._window.restoreState(QByteArray(state), LAYOUT_VERSION):
             self.apply_default(layout)
+        self._drop_retired_tab_bars()
+
+    def _drop_retired_tab_bars(self) -> None:
+        # Qt retires the tab bar of each tab group a switch takes apart with deleteLater: until control goes
+        # back to the event loop it stays where it was, drawn over the new layout (for good where the loop
+        # does not run, as in the screenshot script). Laid out now, they are deleted now; a bar in use has
+        # no deletion pending and stays.
+        self._window.layout().activate()
+        for bar in self._window.findChildren(QTabBar, options=Qt.FindChildOption.FindDirectChildrenOnly):
+            QCoreApplication.sendPostedEvents(bar, QEvent.Type.DeferredDelete)
 
     def apply_default(self, layout: Layout) -> None:
         window = self._window

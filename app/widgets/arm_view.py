@@ -20,6 +20,8 @@ from PySide6.QtGui import (
     QMouseEvent,
     QOffscreenSurface,
     QOpenGLContext,
+    QResizeEvent,
+    QShowEvent,
     QSurfaceFormat,
     QVector3D,
     QWindow,
@@ -151,6 +153,7 @@ class ArmView(QWidget):
         self._glide_start = 0.0
         self._glide_seconds = _MIN_GLIDE_S
         self._last_set = 0.0
+        self._fit_at_show = False  # the first camera was fitted to a view not seen yet (no size of its own)
         self._ghost_joints: tuple[float, ...] | None = None
         self._path = PathGeometry()
         self._arm: ArmFigure | None = None
@@ -262,6 +265,22 @@ class ArmView(QWidget):
         self._tint_joints()
         if first:
             self.set_camera(CameraPreset.ISO)
+            self._fit_at_show = not self.isVisible()
+
+    def showEvent(self, event: QShowEvent) -> None:
+        super().showEvent(event)
+        self._fit_until_seen()
+
+    def resizeEvent(self, event: QResizeEvent) -> None:
+        super().resizeEvent(event)
+        self._fit_until_seen()
+
+    def _fit_until_seen(self) -> None:
+        # Fitted again at each size the view gets until it is first seen: behind a dock's tab it is laid out
+        # at another size than in front, and the first fit (no size yet) cut the arm off.
+        if self._fit_at_show and self.isVisible():
+            self.fit()
+            self._fit_at_show = self.visibleRegion().isEmpty()
 
     def set_joints(self, degrees: Sequence[float], animate: bool = True) -> None:
         """The live position (°, J1…J6). With `animate` the arm glides there; otherwise it jumps."""

@@ -17,6 +17,7 @@ from PySide6.QtWidgets import (
     QLabel,
     QPushButton,
     QRadioButton,
+    QStyle,
     QTabWidget,
     QVBoxLayout,
     QWidget,
@@ -66,6 +67,16 @@ class JogKey:
 
 def _key_label(key: Qt.Key) -> str:
     return chr(key.value)  # the letter keys' codes are their capital letters
+
+
+def _shrinkable(button: QPushButton) -> QPushButton:
+    """The button may get as narrow as its text: the styles' own minimum (75–80 px a button with text) made
+    the pad's five columns wider than the Monitor layout's column, which then scrolled sideways."""
+    style = button.style()
+    margins = style.pixelMetric(QStyle.PixelMetric.PM_ButtonMargin, None, button)
+    margins += 2 * style.pixelMetric(QStyle.PixelMetric.PM_DefaultFrameWidth, None, button)
+    button.setMinimumWidth(button.fontMetrics().horizontalAdvance(button.text()) + 2 * margins)
+    return button
 
 
 class JogPad(QWidget):
@@ -136,8 +147,10 @@ class JogPad(QWidget):
         self.tabs.addTab(self._cartesian_page(), self.tr("Cartesian"))
         self.tabs.currentChanged.connect(self._release_key)
 
-        self.keyboard = QCheckBox(
-            self.tr("Keyboard jogging (the keys shown on the buttons, while the pad has focus)"), self
+        # Short, and the whole of it in the tooltip: one line no wider than the buttons above it.
+        self.keyboard = QCheckBox(self.tr("Keyboard jogging"), self)
+        self.keyboard.setToolTip(
+            self.tr("Keyboard jogging (the keys shown on the buttons, while the pad has focus)")
         )
         self.keyboard.setObjectName("keyboard_jog")
         self.keyboard.toggled.connect(self._on_keyboard_toggled)
@@ -170,7 +183,7 @@ class JogPad(QWidget):
         button.released.connect(lambda k=key: self._on_released(k))
         button.clicked.connect(lambda _checked=False, k=key: self._on_clicked(k))
         self._buttons[key] = button
-        return button
+        return _shrinkable(button)
 
     def _joint_page(self) -> QWidget:
         page = QWidget(self)
@@ -187,7 +200,7 @@ class JogPad(QWidget):
                 swing.setToolTip(tip.format(joint=joint, end="+90" if positive else "−90"))
                 swing.clicked.connect(lambda _c=False, j=joint, p=positive: self.swing_requested.emit(j, p))
                 self._swings[(joint, positive)] = swing
-                grid.addWidget(swing, row, column)
+                grid.addWidget(_shrinkable(swing), row, column)
         return page
 
     def _cartesian_page(self) -> QWidget:

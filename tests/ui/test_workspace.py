@@ -1,5 +1,7 @@
 """The window fits a laptop: its minimum size, every panel reachable in every named layout, the layouts
-remembered and reset, messages that never widen the window, and the connect bar naming the port in use."""
+remembered and reset, messages that never widen the window, and the connect bar naming the port in use;
+no stray tab bar after a switch, a dock opened from the menu in front, the jog pad and the plots fitting
+their docks, and the arm all in the view at first sight."""
 
 from __future__ import annotations
 
@@ -8,13 +10,13 @@ from collections.abc import Iterator
 import pytest
 from PySide6.QtCore import QCoreApplication, QRect, Qt
 from PySide6.QtGui import QScreen
-from PySide6.QtWidgets import QDockWidget, QScrollArea, QWidget
-from studio_fixtures import close_window, open_window, tcp_simulator
+from PySide6.QtWidgets import QDockWidget, QScrollArea, QTabBar, QWidget
+from studio_fixtures import close_window, open_window, studio_settings, tcp_simulator
 
 from app.device.events import SessionState
 from app.device.simulator.tcp_server import TcpServer
 from app.ui import settings as keys
-from app.ui.layouts import Layout
+from app.ui.layouts import DEFAULTS, Layout
 from app.ui.main_window import MainWindow
 from app.widgets.elided_label import ElidedLabel
 from app.widgets.jog_pad import JogKey
@@ -255,3 +257,118 @@ def test_the_arm_and_the_plots_in_front_leave_every_layout_fitting_a_laptop(wind
 def test_the_arm_and_the_plots_are_in_the_view_menu(window: MainWindow) -> None:
     for name in ("arm_dock", "plot_dock"):
         assert window.docks[name].toggleViewAction() in window.view_menu.actions()
+
+
+def _shown_tab_bars(window: MainWindow) -> list[tuple[str, ...]]:
+    bars = window.findChildren(QTabBar, options=Qt.FindChildOption.FindDirectChildrenOnly)
+    shown = [bar for bar in bars if bar.isVisible()]
+    return sorted(tuple(sorted(bar.tabText(i) for i in range(bar.count()))) for bar in shown)
+
+
+def _tab_groups(window: MainWindow) -> list[tuple[str, ...]]:
+    groups = set()
+    for dock in window.docks.values():
+        if buddies := window.tabifiedDockWidgets(dock):
+            groups.add(tuple(sorted(d.windowTitle() for d in (dock, *buddies))))
+    return sorted(groups)
+
+
+def test_after_each_switch_only_the_tab_bars_of_the_tab_groups_show(window: MainWindow) -> None:
+    # Qt left the tab bar of a group a switch took apart where it was (Speed | Safety under the editor).
+    switches = [Layout.MONITOR, Layout.PROGRAM, Layout.MONITOR, Layout.JOG_AND_TEACH, Layout.MONITOR]
+    for layout in switches:
+        window.layouts.switch_to(layout)
+        _settle()
+        assert _shown_tab_bars(window) == _tab_groups(window), layout
+        assert len(_tab_groups(window)) == sum(len(names) > 1 for _, names, _ in DEFAULTS[layout].stacks)
+    window.layouts.reset_action.trigger()
+    _settle()
+    assert _shown_tab_bars(window) == _tab_groups(window)
+
+
+def test_a_dock_opened_again_from_the_menu_comes_in_front(window: MainWindow) -> None:
+    for layout in Layout:
+        window.layouts.switch_to(layout)
+        _settle()
+        for name, dock in window.docks.items():
+            dock.close()
+            _settle()
+            assert dock.toggleViewAction() in window.view_menu.actions()
+            dock.toggleViewAction().trigger()
+            _settle()
+            assert dock.isVisible() and not dock.visibleRegion().isEmpty(), (layout, name)
+            assert _reachable(window, dock), (layout, name)
+
+
+def _jog_widgets(window: MainWindow) -> list[QWidget]:
+    pad = window.jog_panel.pad
+    keys_ = [JogKey(joint, sign) for joint in range(1, 7) for sign in (-1, +1)]
+    swings = [pad.swing_button(joint, positive) for joint in range(1, 7) for positive in (False, True)]
+    return [*(pad.button(key) for key in keys_), *swings, pad.stop_button, pad.step_size, pad.keyboard]
+
+
+def test_the_jog_pad_fits_the_width_of_its_dock_in_every_layout(window: MainWindow) -> None:
+    # At 330 px (Monitor) J1< … J6> and the step size were a sideways scroll away.
+    for layout in Layout:
+        window.layouts.switch_to(layout)
+        window.resize(*LAPTOP)
+        window.docks["jog_dock"].raise_()
+        _settle()
+        scroll = window.docks["jog_dock"].widget()
+        assert isinstance(scroll, QScrollArea) and scroll.horizontalScrollBar().maximum() == 0, layout
+        viewport = scroll.viewport()
+        for widget in _jog_widgets(window):
+            left = widget.mapTo(viewport, widget.rect().topLeft()).x()
+            assert left >= 0 and left + widget.width() <= viewport.width(), (layout, widget.objectName())
+            if layout is not Layout.PROGRAM:  # a full-height column there: no scrolling down either
+                assert _fully_shown(widget), (layout, widget.objectName())
+
+
+def test_a_panel_wider_than_its_dock_comes_in_front_at_its_left_edge(window: MainWindow) -> None:
+    window.layouts.switch_to(Layout.MONITOR)
+    window.resize(*LAPTOP)
+    position = window.docks["position_dock"]
+    position.raise_()
+    _settle()
+    bar = position.widget().horizontalScrollBar()
+    assert bar.maximum() > 0  # the pose table is wider than the Monitor's left column
+    bar.setValue(bar.maximum())
+    window.docks["device_dock"].raise_()
+    _settle()
+    position.raise_()
+    _settle()
+    assert bar.value() == 0
+
+
+def test_the_plots_in_front_have_room_for_their_time_axis_in_every_layout(window: MainWindow) -> None:
+    plot = window.monitor.plot
+    for layout in Layout:
+        window.layouts.switch_to(layout)
+        window.resize(*LAPTOP)
+        window.docks["plot_dock"].raise_()
+        _settle()
+        assert _fully_shown(plot), layout  # not cut by its dock's scroll area: the time axis shows
+        assert plot.visibleRegion().boundingRect().height() >= 220, (layout, plot.size())
+
+
+@pytest.mark.parametrize("layout", [Layout.MONITOR, Layout.JOG_AND_TEACH])
+def test_at_first_sight_the_arm_is_all_in_the_view(qtbot, tmp_path, layout: Layout) -> None:
+    # The first camera was fitted before the view had a size: the base and the upper arm were cut off.
+    settings = studio_settings(tmp_path)
+    settings.set(keys.CURRENT_LAYOUT, layout.value)
+    settings.sync()
+    win = open_window(qtbot, tmp_path)
+    try:
+        win.resize(*LAPTOP)
+        win.docks["arm_dock"].raise_()  # behind the Position tab in Jog and teach
+        view = win.monitor.arm_view
+        qtbot.waitUntil(lambda: not view.visibleRegion().isEmpty())
+        _settle()
+        if view.gl_widget is None:
+            pytest.skip("no OpenGL on this display")
+        width, height = view.gl_widget.width(), view.gl_widget.height()
+        for frame in view.frames():
+            at = view.project(frame[:3, 3])
+            assert at is not None and 0 <= at.x() <= width and 0 <= at.y() <= height, (layout, at)
+    finally:
+        close_window(win)
