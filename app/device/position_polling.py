@@ -100,7 +100,7 @@ class PositionPolling:
             self._updated_at = now
             self._moved_at = None
             if self._mode in _MOVING_MODES or self._moving:
-                self._note_moved()  # the arm runs on from this reading
+                self._note_moved(now)  # the arm runs on from this reading (the same instant: see should_poll)
 
     def forget(self) -> None:
         """The counters restarted (a soft reset): what was read no longer holds."""
@@ -109,11 +109,11 @@ class PositionPolling:
             self._updated_at = None
             self._moved_at = None
 
-    def _note_moved(self) -> None:
-        """The arm may move from now on (caller holds the lock); the first such moment since a reading
-        counts."""
+    def _note_moved(self, at: float | None = None) -> None:
+        """The arm may move from now on (or from `at`; caller holds the lock); the first such moment since a
+        reading counts."""
         if self._moved_at is None:
-            self._moved_at = self._clock()
+            self._moved_at = self._clock() if at is None else at
             self._moved_wall = self._wall()
 
     # --- asked by the session ---------------------------------------------------------------------

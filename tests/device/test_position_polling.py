@@ -322,3 +322,24 @@ def test_a_program_mode_that_never_answers_is_no_longer_polled() -> None:
     polling.mode_seen(Mode.IDLE)
     polling.mode_seen(Mode.RUN)
     assert polling.should_poll(Mode.RUN)  # asked again in a new run
+
+
+class _TickingClocks(_Clocks):
+    """A clock that never reads the same twice, as a real monotonic clock (manual ones may)."""
+
+    def mono(self) -> float:
+        self.t += 1e-6
+        return self.t
+
+
+def test_an_arm_at_rest_after_a_move_is_current_on_a_clock_that_always_ticks() -> None:
+    clocks = _TickingClocks()
+    polling = PositionPolling(clocks.mono, clocks.wall)
+    polling.mode_seen(Mode.DEBUG)
+    polling.motion_sent()
+    polling.reading((1, 2, 3, 4, 5, 6), polled=True)
+    clocks.t += STILL_S
+    polling.reading((1, 2, 3, 4, 5, 6), polled=True)
+    assert not polling.should_poll(Mode.DEBUG)  # stood still: polling ends
+    clocks.t += 60
+    assert polling.stale_since() is None  # and the last reading holds: nothing moves
