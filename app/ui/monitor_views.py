@@ -4,13 +4,15 @@ being edited; the main window only lays them out."""
 
 from __future__ import annotations
 
+import math
 import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QObject, Qt, QTimer, Slot
+from PySide6.QtCore import QObject, QStandardPaths, Qt, QTimer, Slot
 from PySide6.QtWidgets import QDockWidget, QMenu, QVBoxLayout, QWidget
 
+from app.device.session import Session
 from app.editor.path_preview import PathPreview
 from app.ui import settings as keys
 from app.ui.context import StudioContext
@@ -41,15 +43,48 @@ class ArmPanel(QWidget):
         column.addWidget(self.position_state)
 
 
+class ShownPositionAge:
+    """Since when the newest reading the views show is no longer current (wall time; None: live). The
+    session's own staleness while it holds that reading; once it has forgotten it (a reconnect, a soft
+    reset), while the views still show it: the staleness seen last, else the time of that reading."""
+
+    def __init__(self, session: Session, wall_offset: float) -> None:
+        self._session = session
+        self._wall_offset = wall_offset  # the session's monotonic seconds + this = the wall clock
+        self._stale_seen: float | None = None
+        self._read_at: float | None = None  # monotonic: the newest whole reading seen
+
+    def stale_since(self) -> float | None:
+        positions = self._session.positions
+        if positions.complete:
+            self._stale_seen, self._read_at = positions.stale_since, positions.time
+            return positions.stale_since
+        if self._stale_seen is not None:
+            return self._stale_seen
+        latest = self._session.history.latest()
+        read_at = max(self._read_at or -math.inf, latest[0] if latest is not None else -math.inf)
+        return None if read_at == -math.inf else read_at + self._wall_offset
+
+    def held_until(self) -> float:
+        """The session's monotonic time up to which the newest reading holds (inf: it still does): the
+        plots' `held_until`."""
+        since = self.stale_since()
+        return math.inf if since is None else since - self._wall_offset
+
+
 class ArmFollower(QObject):
     """Puts the session's newest joint positions on the arm view on a timer while `active` (no signal per
     reading), and says under it whether they are live, stale (since when) or not read yet."""
 
-    def __init__(self, context: StudioContext, panel: ArmPanel, parent: QObject | None = None) -> None:
+    def __init__(
+        self, context: StudioContext, panel: ArmPanel, age: ShownPositionAge, parent: QObject | None = None
+    ) -> None:
         super().__init__(parent)
         self._context = context
         self._panel = panel
+        self._age = age
         self._shown: tuple[int | None, ...] | None = None
+        self._drawn = False  # a reading has been put on the view (it keeps it, also across rebuilds)
         self._timer = QTimer(self)
         self._timer.setInterval(FOLLOW_MS)
         self._timer.timeout.connect(self.follow)
@@ -82,7 +117,9 @@ class ArmFollower(QObject):
             joints = [float(d) for d in degrees if d is not None]
             self._panel.view.set_joints(joints, animate=self._shown is not None)  # jumps to a first reading
             self._shown = positions.pulses
-        self._show_state(positions.complete, positions.stale_since)
+            self._drawn = True
+        # A reading forgotten by the session (a reconnect) still stands on the view: stale, not "not read".
+        self._show_state(positions.complete or self._drawn, self._age.stale_since())
 
     def known_joints(self) -> tuple[float, ...] | None:
         """Where the session last read the arm (°, J1…J6), None until all six are known: where the path
@@ -116,8 +153,11 @@ class MonitorViews(QObject):
         context = window.context
         self.arm_panel = ArmPanel(window)
         self.arm_view = self.arm_panel.view
-        self.follower = ArmFollower(context, self.arm_panel, self)
         self.plot = PulsePlot(context.session.history, window)
+        self.position_age = ShownPositionAge(context.session, self.plot.wall_offset)
+        self.plot.set_held_until(self.position_age.held_until)
+        self.plot.export.folder = self._export_folder()
+        self.follower = ArmFollower(context, self.arm_panel, self.position_age, self)
         self.preview = PathPreview(
             self.arm_view, context.robot.parameters, self, start_joints=self.follower.known_joints
         )
@@ -180,9 +220,19 @@ class MonitorViews(QObject):
         self.arm_view.software_button.setEnabled(False)
         self.arm_view.software_button.setText(self.tr("The software renderer is used from the next start"))
 
+    def _export_folder(self) -> Path:
+        """Where the plot's export dialogs start: the folder of the last export, else the user's Documents."""
+        saved = self._window.context.settings.get(keys.EXPORT_FOLDER)
+        if saved and Path(saved).is_dir():
+            return Path(saved)
+        return Path(QStandardPaths.writableLocation(QStandardPaths.StandardLocation.DocumentsLocation))
+
     @Slot(object)
     def _on_plot_exported(self, path: Path) -> None:
         self._window.statusBar().showMessage(self.tr("Plot exported to {file}").format(file=path), 15_000)
+        folder = Path(path).parent.resolve()
+        self._window.context.settings.set(keys.EXPORT_FOLDER, str(folder))
+        self.plot.export.folder = folder
 
     @Slot(str)
     def _on_plot_export_failed(self, reason: str) -> None:

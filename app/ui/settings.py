@@ -54,6 +54,8 @@ CONSOLE_HISTORY: Setting[list[str]] = Setting("console/history", [])
 CONSOLE_HIDE_POLLS: Setting[bool] = Setting("console/hide_polls", True)
 TEACH_CARTESIAN: Setting[bool] = Setting("teach/cartesian", False)
 RECENT_FILES: Setting[list[str]] = Setting("editor/recent_files", [])  # program files, newest first
+# The folder of the last plot export, where the export dialogs start; empty: the user's Documents.
+EXPORT_FOLDER: Setting[str] = Setting("export/last_folder", "")
 
 
 class Settings:

@@ -1,10 +1,12 @@
 """Live plots of J1–J6: pulses and speeds against time, pulled from the position history on a timer.
 
-`PulsePlot(history)` draws what `history.window(seconds)` returns (times in the session's monotonic
-seconds, pulses (N, 6)) at 20 Hz while it is shown. The x axis is the local clock. The API for the
-window: `set_history`, `set_limits` (pulses, from `limits_in_pulses(params)`), `set_window_minutes`,
-`set_paused`, `set_joint_visible`, `set_view`, `export_csv`, `export_png` (written by `pulse_export`);
-`exported(Path)` and `export_failed(str)` tell how an export ended.
+`PulsePlot(history)` draws the samples of the last window pulled from `history` (times in the session's
+monotonic seconds, pulses (N, 6)) at 20 Hz while it is shown, from the sample before the window and held
+flat from the newest one to now, or to `held_until()` (where the position turned stale). The x axis is the
+local clock. The API for the window: `set_history`, `set_held_until`, `set_limits` (pulses, from
+`limits_in_pulses(params)`), `set_window_minutes`, `set_paused`, `set_joint_visible`, `set_view`,
+`export_csv`, `export_png` (written by `pulse_export`, whose `folder` is where its dialogs start);
+`exported(Path)` and `export_failed(str)` tell how an export ended, or why none was started.
 """
 
 from __future__ import annotations
@@ -17,14 +19,11 @@ from pathlib import Path
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QPointF, Qt, QTimer, Signal, Slot
+from PySide6.QtCore import QEvent, QObject, QPointF, Qt, QTimer, Signal, Slot
 from PySide6.QtGui import QColor, QHideEvent, QIcon, QPalette, QPixmap, QShowEvent
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
-    QGraphicsItem,
-    QGraphicsScene,
-    QGraphicsView,
     QHBoxLayout,
     QLabel,
     QPushButton,
@@ -40,20 +39,26 @@ from app.widgets.pulse_export import PlotExport
 from app.widgets.pulse_series import (
     JOINT_COUNT,
     PulseSource,
+    WindowSamples,
     around_range,
     column_spans,
     hold_gaps,
+    hold_to,
     in_range,
-    nearest,
     peak_decimate,
+    reading_at,
+    reading_text,
+    span_text,
     wall_time_text,
 )
+from app.widgets.pulse_views import PulseCurve, pulse_view
 
 REFRESH_HZ = 20
 WINDOW_MINUTES = (1, 5, 10, 30, 60)
 DEFAULT_WINDOW_MINUTES = 10
 # Distinct on a light and on a dark background; the check boxes show the same colours.
 JOINT_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b")
+CURSOR_REACH_PX = 4  # a sample further from the cursor than this is not its value, unless polls ran on there
 
 
 class PlotView(Enum):
@@ -70,30 +75,6 @@ def limits_in_pulses(params: RobotParameters) -> list[tuple[int, int]]:
         )
         for j in range(1, JOINT_COUNT + 1)
     ]
-
-
-class _PulseCurve(pg.PlotCurveItem):
-    """A curve told its data bounds with its points: pyqtgraph's own nanmin/nanmax per curve and axis,
-    at every redraw, took about a fifth of the frame (tests/benchmarks/bench_plot.py)."""
-
-    _known: tuple[tuple[float, float], tuple[float, float]] | None = None
-
-    def set_points(
-        self, x: np.ndarray, y: np.ndarray, y_bounds: tuple[float, float] | None, finite: bool
-    ) -> None:
-        """`y_bounds`: y's lowest and highest number (None: pyqtgraph finds them); `finite`: no NaN in y."""
-        self._known = ((float(x[0]), float(x[-1])), y_bounds) if len(x) and y_bounds is not None else None
-        if finite:
-            self.setData(x, y, connect="all", skipFiniteCheck=True)
-        else:  # a joint not reported yet: its line starts at its first reading
-            self.setData(x, y, connect="finite", skipFiniteCheck=False)
-
-    def dataBounds(
-        self, ax: int, frac: float = 1.0, orthoRange: object = None
-    ) -> tuple[float | None, float | None]:
-        if self._known is not None and frac >= 1.0 and orthoRange is None and ax in (0, 1):
-            return self._known[ax]
-        return super().dataBounds(ax, frac, orthoRange)
 
 
 def _swatch(colour: str) -> QIcon:
@@ -115,11 +96,15 @@ class PulsePlot(QWidget):
         *,
         clock: Callable[[], float] = time.monotonic,
         wall_offset: float | None = None,
+        held_until: Callable[[], float] | None = None,
     ) -> None:
         super().__init__(parent)
         self.setObjectName("pulse_plot")
         self._history = history
+        self._pull = WindowSamples()
         self._clock = clock
+        self._held_until = held_until
+        self._until = -math.inf  # the history time the newest sample's values are held to, as last drawn
         # history times + offset = seconds since the epoch, which the date axis shows as local time
         self.wall_offset = time.time() - time.monotonic() if wall_offset is None else wall_offset
         self._window_s = DEFAULT_WINDOW_MINUTES * 60.0
@@ -129,7 +114,7 @@ class PulsePlot(QWidget):
         self._times = np.empty(0)
         self._pulses = np.empty((0, JOINT_COUNT))
         self._speed_cache: tuple[np.ndarray, np.ndarray] | None = None  # derived when first needed
-        self._shown_key: tuple[int, float] | None = None
+        self._shown_key: tuple[int, float, float] | None = None  # (count, first time, last time) drawn
         self._stale: set[PlotView] = set()  # views whose curves lag the samples (drawn when shown)
         self._cursor_x: float | None = None
         self.export = PlotExport(self)
@@ -150,55 +135,23 @@ class PulsePlot(QWidget):
         ink = palette.color(QPalette.ColorRole.Text)
 
         self._plots: dict[PlotView, pg.PlotWidget] = {}
-        self._curves: dict[PlotView, list[_PulseCurve]] = {}
+        self._curves: dict[PlotView, list[PulseCurve]] = {}
         self._cursor_lines: dict[PlotView, pg.InfiniteLine] = {}
         self.tabs = QTabWidget(self)
         self.tabs.setDocumentMode(True)
         titles = {PlotView.PULSES: self.tr("Pulses"), PlotView.SPEED: self.tr("Speed")}
         units = {PlotView.PULSES: self.tr("pulses"), PlotView.SPEED: self.tr("pulses/s")}
         for view in PlotView:
-            widget = pg.PlotWidget(axisItems={"bottom": pg.DateAxisItem(orientation="bottom")})
-            widget.setObjectName(f"pulse_plot_{view.name.lower()}")
-            widget.setBackground(background)
-            widget.setMinimumSize(160, 100)
-            item = widget.getPlotItem()
-            for side in ("left", "bottom"):
-                axis = item.getAxis(side)
-                axis.setPen(ink)
-                axis.setTextPen(ink)
-                # Painted again (ticks, labels, grid) only when its range changes, not at every redraw of
-                # the curves under it: a pixmap blit in between.
-                axis.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
-            item.setLabel("left", units[view])
-            item.showGrid(x=True, y=True, alpha=0.25)
-            item.setMenuEnabled(False)
-            item.hideButtons()  # its auto-range would fit the drawn slice; Follow brings the window back
-            box = item.getViewBox()
-            box.disableAutoRange()  # following sets both ranges itself: pyqtgraph's bounds cost ms a frame
+            name = f"pulse_plot_{view.name.lower()}"
+            widget, self._curves[view], self._cursor_lines[view] = pulse_view(
+                name, units[view], JOINT_COLOURS, background, ink
+            )
+            box = widget.getPlotItem().getViewBox()
             box.sigRangeChangedManually.connect(self._on_range_changed_by_hand)
             box.sigXRangeChanged.connect(lambda *_, shown=view: self._stale.add(shown))
             box.sigResized.connect(lambda *_, shown=view: self._stale.add(shown))
-            # Curves of what is in view only, peak-decimated to two points a pixel by `_draw_stale` for all
-            # six joints at once: a fifth of the time PlotDataItem's clipToView and peak downsampling took
-            # per curve (measured in tests/benchmarks/bench_plot.py).
-            self._curves[view] = [
-                _PulseCurve(pen=pg.mkPen(colour, width=1), skipFiniteCheck=True, name=f"J{j}")
-                for j, colour in enumerate(JOINT_COLOURS, start=1)
-            ]
-            for curve in self._curves[view]:
-                item.addItem(curve)
-            line = pg.InfiniteLine(
-                angle=90, movable=False, pen=pg.mkPen(ink, width=1, style=Qt.PenStyle.DotLine)
-            )
-            line.setVisible(False)
-            item.addItem(line, ignoreBounds=True)
-            self._cursor_lines[view] = line
-            # Every curve changes its shape at each redraw: a scene index only costs time here.
-            widget.scene().setItemIndexMethod(QGraphicsScene.ItemIndexMethod.NoIndex)
-            # Every item sets its own painter state; the curves are drawn without antialiasing.
-            widget.setOptimizationFlag(QGraphicsView.OptimizationFlag.DontSavePainterState, True)
-            widget.setOptimizationFlag(QGraphicsView.OptimizationFlag.DontAdjustForAntialiasing, True)
             widget.scene().sigMouseMoved.connect(self._on_mouse_moved)
+            widget.installEventFilter(self)  # the mouse leaving: the cursor goes
             self._plots[view] = widget
             self.tabs.addTab(widget, titles[view])
         # The time axes are linked by hand, at a change of tab: pyqtgraph's link would have the hidden view
@@ -284,11 +237,17 @@ class PulsePlot(QWidget):
     # --- the API for the window -------------------------------------------------------------------------
     def set_history(self, history: PulseSource | None) -> None:
         self._history = history
+        self._pull.forget()
         self._shown_key = None
         if history is None:
             self._show(np.empty(0), np.empty((0, JOINT_COUNT)))
         else:
             self.refresh()
+
+    def set_held_until(self, held_until: Callable[[], float] | None) -> None:
+        """`held_until()`: the history time up to which the newest sample's values hold (from when the
+        position is stale; inf: to now, as without one)."""
+        self._held_until = held_until
 
     def set_limits(self, limits: Sequence[tuple[float, float]] | None) -> None:
         """Each joint's soft limits (negative, positive) in pulses, drawn as dashed lines; None: none."""
@@ -350,6 +309,7 @@ class PulsePlot(QWidget):
             self._curves[view][joint - 1].setVisible(shown)
         self._update_limit_visibility(joint)
         self._follow(force=True)
+        self._update_cursor_text()  # it lists the shown joints only
 
     @property
     def view(self) -> PlotView:
@@ -401,13 +361,22 @@ class PulsePlot(QWidget):
             self._draw_stale()
             return
         fresh = changed = False  # fresh: a new history or window, both ranges refitted now
+        now = self._clock()
         if self._history is not None:
-            times, pulses = self._history.window(self._window_s)
-            key = (len(times), float(times[-1]) if len(times) else 0.0)
+            times, pulses = self._pull.pull(self._history, now - self._window_s)
+            key = (len(times), float(times[0]), float(times[-1])) if len(times) else (0, 0.0, 0.0)
             if key != self._shown_key:
                 fresh, changed = self._shown_key is None, True
                 self._shown_key = key
-                self._take(np.asarray(times, dtype=np.float64), np.asarray(pulses))
+                self._take(times, pulses)
+        until = min(now, self._held_until()) if self._held_until is not None else now
+        box = self._box(self.view)
+        low, high = box.viewRange()[0]
+        pixel = (high - low) / max(box.width(), 1.0)
+        # Redrawn as the held line grows by a pixel, or once where it ends (the position turned stale then).
+        if until != self._until and (until < now or abs(until - self._until) >= pixel):
+            self._until = until
+            self._stale = set(PlotView)
         # The range first: the curves are then cut to the range they are shown in once. A new sample
         # moves the ranges only as `_follow` says: a refit at every sample re-laid the value axis out.
         self._follow(force=fresh, changed=changed)
@@ -431,10 +400,14 @@ class PulsePlot(QWidget):
         self._stale.discard(view)
         box = self._box(view)
         low, high = box.viewRange()[0]
-        times, values = around_range(*self._samples(view), low - self.wall_offset, high - self.wall_offset)
+        samples = self._samples(view)
+        times, values = around_range(*samples, low - self.wall_offset, high - self.wall_offset)
+        newest = len(times) > 0 and times[-1] == samples[0][-1]
         if view is PlotView.PULSES:
             times, values = hold_gaps(times, values)
         times, values = peak_decimate(times, values, max(int(box.width()), 1))
+        if newest:  # the arm stands where it was last read, to now or to when that turned stale
+            times, values = hold_to(times, values, self._until)
         x = times + self.wall_offset
         if len(values):
             lows, highs = column_spans(values)  # NaN: a joint never reported in the range
@@ -488,10 +461,11 @@ class PulsePlot(QWidget):
         return self._plots[view].getPlotItem().getViewBox()
 
     def _value_span(self, x_range: tuple[float, float]) -> tuple[float, float] | None:
-        """The lowest and highest value of the shown joints in `x_range`; None without samples."""
+        """The lowest and highest value of the shown joints in `x_range` and of the samples either side of it
+        (the one before holds at the range's start); None without samples."""
         times, values = self._samples(self.view)
         shown = [j for j in range(JOINT_COUNT) if self.joint_boxes[j].isChecked()]
-        _, visible = in_range(times, values, x_range[0] - self.wall_offset, x_range[1] - self.wall_offset)
+        _, visible = around_range(times, values, x_range[0] - self.wall_offset, x_range[1] - self.wall_offset)
         if not shown or not len(visible):
             return None
         lows, highs = column_spans(visible)  # NaN: a joint not reported in the range
@@ -506,8 +480,16 @@ class PulsePlot(QWidget):
         item = self._plots[self.view].getPlotItem()
         box = item.getViewBox()
         if not box.sceneBoundingRect().contains(position):
+            self.show_cursor_at(None)  # over an axis: no time to read
             return
         self.show_cursor_at(box.mapSceneToView(position).x())
+
+    def eventFilter(self, watched: QObject, event: QEvent) -> bool:
+        # Not a view hidden by a change of tab: the cursor stays at its time on the other view.
+        left = event.type() == QEvent.Type.Leave and isinstance(watched, QWidget) and watched.isVisible()
+        if left and self._cursor_x is not None:
+            self.show_cursor_at(None)
+        return super().eventFilter(watched, event)
 
     def show_cursor_at(self, x: float | None) -> None:
         """The cursor at `x` (the axis's seconds since the epoch); None hides it."""
@@ -523,14 +505,23 @@ class PulsePlot(QWidget):
 
     def _update_cursor_text(self) -> None:
         x = self._cursor_x
-        speed = self.view is PlotView.SPEED
-        times, values = self._samples(self.view) if x is not None else (self._times, self._pulses)
-        i = None if x is None else nearest(times + self.wall_offset, x)
-        if i is None:
+        if x is None:
             self.cursor_label.setText(self.tr("Move the mouse over the plot to read the values."))
             return
-        numbers = "  ".join(f"J{j} {_reading(v)}" for j, v in enumerate(values[i], start=1))
+        speed = self.view is PlotView.SPEED
+        times, values = self._samples(self.view)
+        box = self._box(self.view)
+        low, high = box.viewRange()[0]
+        i = reading_at(times, x - self.wall_offset, CURSOR_REACH_PX * (high - low) / max(box.width(), 1.0))
+        if i is None:
+            self.cursor_label.setText(self.tr("{time}  no reading here").format(time=wall_time_text(x)))
+            return
         moment = wall_time_text(float(times[i]) + self.wall_offset)
+        shown = [j for j in range(1, JOINT_COUNT + 1) if self.joint_visible(j)]
+        if not shown:
+            self.cursor_label.setText(self.tr("{time}  no joint shown").format(time=moment))
+            return
+        numbers = "  ".join(f"J{j} {reading_text(values[i][j - 1])}" for j in shown)
         if speed:
             text = self.tr("{time}  {values} pulses/s").format(time=moment, values=numbers)
         else:
@@ -547,24 +538,34 @@ class PulsePlot(QWidget):
         return self.export.choose_png_file()
 
     def export_csv(self, path: Path | None = None) -> bool:
-        """Writes the visible samples (time, J1…J6) on a worker; False when nothing was started."""
+        """Writes the samples visible now (time, J1…J6) on a worker: taken before the file is asked for, as
+        a following plot scrolls on meanwhile; none there: says so (`export_failed`) and asks nothing. False
+        when nothing was started."""
+        times, pulses = self.visible_samples()
+        if not len(times):
+            self.export_failed.emit(self.tr("No samples in the visible time range: nothing was exported."))
+            return False
         path = path if path is not None else self.choose_csv_file()
         if path is None:
             return False
-        times, pulses = self.visible_samples()
         return self.export.save_csv(path, times, pulses, self.wall_offset)
 
     def export_png(self, path: Path | None = None) -> bool:
-        """The plot as shown, as a PNG image written on a worker; False when nothing was started."""
+        """The plot as shown now, with the shown joints' names in their colours and the date above it, as a
+        PNG image written on a worker; False when nothing was started."""
+        low, high = self._box(self.view).viewRange()[0]
+        joints = [(f"J{j}", JOINT_COLOURS[j - 1]) for j in range(1, JOINT_COUNT + 1) if self.joint_visible(j)]
+        image = self.export.render_png(self._plots[self.view].getPlotItem(), joints, span_text(low, high))
         path = path if path is not None else self.choose_png_file()
         if path is None:
             return False
-        return self.export.save_png(path, self._plots[self.view].getPlotItem())
+        return self.export.save_png(path, image)
 
     # --- reactions --------------------------------------------------------------------------------------
     @Slot(int)
     def _on_window_chosen(self, index: int) -> None:
         self._window_s = WINDOW_MINUTES[index] * 60.0
+        self._pull.forget()
         self._shown_key = None
         self.refresh()
 
@@ -590,10 +591,3 @@ class PulsePlot(QWidget):
 
 def _same(now: Sequence[float], wanted: tuple[float, float], tolerance: float) -> bool:
     return abs(now[0] - wanted[0]) <= tolerance * 0.5 and abs(now[1] - wanted[1]) <= tolerance * 0.5
-
-
-def _reading(value: float) -> str:
-    if not math.isfinite(float(value)):
-        return "—"
-    number = round(float(value), 1)
-    return str(int(number)) if number.is_integer() else f"{number:.1f}"

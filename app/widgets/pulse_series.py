@@ -1,4 +1,5 @@
-"""The numbers behind the pulse plot, without Qt: gaps held, a time range, peak decimation, the CSV."""
+"""The numbers behind the pulse plot, without Qt: the window pulled, gaps held, a time range, peak decimation,
+the cursor's reading, the CSV."""
 
 from __future__ import annotations
 
@@ -16,6 +17,11 @@ from app.device.position_polling import STILL_S
 JOINT_COUNT = 6
 MIN_GAP_S = STILL_S  # the session stops polling after that long at rest: a longer gap is the arm standing
 GAP_FACTOR = 3.0  # ... and so is any gap three times the usual interval between samples
+# Where two samples give no usual interval: the session's default poll period (positions/poll_hz 10).
+DEFAULT_STEP_S = 0.1
+# A pull reaches this far before the window's start: a sample appended between its two reads of the history
+# would otherwise leave a hole at the window's start.
+CARRY_S = 1.0
 
 
 class PulseSource(Protocol):
@@ -24,6 +30,47 @@ class PulseSource(Protocol):
     def window(self, seconds: float) -> tuple[np.ndarray, np.ndarray]:
         """The samples of the last `seconds`: times (N,) in seconds, pulses (N, 6), oldest first."""
         ...
+
+
+class WindowSamples:
+    """The samples of a plot's time window and the newest one before it (the value at the window's start), as
+    pulled from a PulseSource. The one before is looked for in the whole history at the first pull (or when
+    the start moves back); later pulls reach back to the start or to the newest sample of the pull before,
+    whichever is earlier, and otherwise carry the one before over, so that a pull copies about the window."""
+
+    def __init__(self) -> None:
+        self._start: float | None = None  # the window's start at the last pull; None: the whole history next
+        self._times = np.empty(0)
+        self._pulses = np.empty((0, JOINT_COUNT))
+        self._newest = -math.inf  # the newest sample's time at the last pull
+
+    def forget(self) -> None:
+        """The next pull looks in the whole history (a new history)."""
+        self._start = None
+
+    def pull(self, source: PulseSource, start: float) -> tuple[np.ndarray, np.ndarray]:
+        """The samples at `start` or later and the newest one before it (where there is one), oldest first."""
+        newest, _ = source.window(0.0)  # the newest sample (window() counts back from it)
+        if not len(newest):
+            times, pulses = np.empty(0), np.empty((0, JOINT_COUNT))
+        else:
+            whole = self._start is None or start < self._start
+            # Back to the last pull's newest too: what came since may have left the window already.
+            reach = min(start, self._newest)
+            seconds = math.inf if whole else max(float(newest[-1]) - reach, 0.0) + CARRY_S
+            times, pulses = source.window(seconds)
+            times, pulses = np.asarray(times, dtype=np.float64), np.asarray(pulses, dtype=np.float64)
+            cut = int(np.searchsorted(times, start, side="left"))
+            if cut > 0:
+                times, pulses = times[cut - 1 :], pulses[cut - 1 :]
+            elif not whole:  # none pulled before the start: the newest one the last pull held before it
+                held = int(np.searchsorted(self._times, start, side="left"))
+                if held > 0:
+                    times = np.concatenate((self._times[held - 1 : held], times))
+                    pulses = np.concatenate((self._pulses[held - 1 : held], pulses))
+        self._start, self._times, self._pulses = start, times, pulses
+        self._newest = float(times[-1]) if len(times) else -math.inf
+        return times, pulses
 
 
 def usual_interval(times: np.ndarray) -> float:
@@ -36,13 +83,14 @@ def usual_interval(times: np.ndarray) -> float:
 def hold_gaps(times: np.ndarray, pulses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The samples with a held copy of the previous row one usual interval before each sample that ends
     a gap: no polls came because the arm stood still, so its position stayed put until the motion began,
-    rather than drifting along a straight line across the gap."""
-    if len(times) < 3:
+    rather than drifting along a straight line across the gap (of two samples: held until the default poll
+    period before the second)."""
+    if len(times) < 2:
         return times, pulses
     dt = np.diff(times)
     if not (dt > MIN_GAP_S).any():  # no gap can be shorter: the median is not needed
         return times, pulses
-    step = float(np.median(dt))
+    step = float(np.median(dt)) if len(dt) > 1 else min(DEFAULT_STEP_S, float(dt[0]) / 2)
     ends = np.nonzero(dt > max(MIN_GAP_S, GAP_FACTOR * step))[0] + 1  # the indices of the samples after
     if len(ends) == 0:
         return times, pulses
@@ -50,6 +98,14 @@ def hold_gaps(times: np.ndarray, pulses: np.ndarray) -> tuple[np.ndarray, np.nda
     out_times = np.insert(times, ends, held_times)
     out_pulses = np.insert(pulses, ends, pulses[ends - 1], axis=0)
     return out_times, out_pulses
+
+
+def hold_to(times: np.ndarray, values: np.ndarray, until: float) -> tuple[np.ndarray, np.ndarray]:
+    """The samples and, where `until` is later than the newest, its values again at `until`: the arm stands
+    where it was last read as long as nothing says it may have moved."""
+    if not len(times) or not (math.isfinite(until) and until > times[-1]):
+        return times, values
+    return np.append(times, until), np.concatenate((values, values[-1:]))
 
 
 def in_range(times: np.ndarray, values: np.ndarray, low: float, high: float) -> tuple[np.ndarray, np.ndarray]:
@@ -110,6 +166,33 @@ def nearest(times: np.ndarray, x: float) -> int | None:
     if i >= len(times):
         return len(times) - 1
     return i - 1 if x - times[i - 1] <= times[i] - x else i
+
+
+def reading_at(times: np.ndarray, t: float, reach: float) -> int | None:
+    """The sample a cursor at `t` reads: the nearest, where it is within `reach` (a few pixels' time) or `t`
+    lies between two polls of a motion (at most `MIN_GAP_S` apart); else None (the arm stood, or nothing
+    was read there)."""
+    i = nearest(times, t)
+    if i is None or abs(float(times[i]) - t) <= reach:
+        return i
+    after = int(np.searchsorted(times, t))
+    polled = 0 < after < len(times) and times[after] - times[after - 1] <= MIN_GAP_S
+    return i if polled else None
+
+
+def reading_text(value: float) -> str:
+    """A value as the cursor quotes it: whole, else to a tenth; a dash for a joint not reported."""
+    if not math.isfinite(float(value)):
+        return "—"
+    number = round(float(value), 1)
+    return str(int(number)) if number.is_integer() else f"{number:.1f}"
+
+
+def span_text(low: float, high: float) -> str:
+    """A time range (seconds since the epoch) in local time with its date, which the time axis leaves out."""
+    start, end = (datetime.fromtimestamp(t).astimezone() for t in (low, high))
+    end_format = "%H:%M:%S" if start.date() == end.date() else "%Y-%m-%d %H:%M:%S"
+    return f"{start:%Y-%m-%d %H:%M:%S} – {end.strftime(end_format)}"
 
 
 def wall_time_text(wall: float, with_date: bool = False) -> str:

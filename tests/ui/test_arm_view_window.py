@@ -15,6 +15,7 @@ from app.device.messages import Mode
 from app.device.protocol import JogDirection
 from app.device.simulator.controller import SimulatedController
 from app.ui.main_window import MainWindow
+from app.widgets.pulse_plot import PlotView
 
 TOLERANCE_DEG = 0.01  # a pulse of the vendor's J2 is ~0.001°
 
@@ -217,3 +218,35 @@ def test_the_arm_view_says_where_the_path_preview_of_a_loop_stops(qtbot, window)
     assert note.text() == "Path preview: 3 moves, then the program repeats itself"
     if window.monitor.arm_view.gl_available:
         assert note.isVisible()
+
+
+def test_after_a_reconnect_in_idle_the_old_reading_shown_is_said_stale_and_held_only_until_then(
+    qtbot, connected, tmp_path
+) -> None:
+    window, controller = connected
+    window.docks["arm_dock"].raise_()
+    state = window.monitor.arm_panel.position_state
+    _jog(qtbot, controller, window, 2, 0.5)
+    view = window.monitor.arm_view
+    qtbot.waitUntil(lambda: _matches(window, controller) and not view.gliding, timeout=10_000)
+    qtbot.waitUntil(lambda: state.text() == "Position: live", timeout=5000)
+    shown = view.displayed_joints
+    session = window.context.session
+    qtbot.waitUntil(lambda: not session.polling_positions, timeout=5000)  # the arm stood still a second
+    window.connection.disconnect()
+    qtbot.waitUntil(lambda: state.text().startswith("Position stale since "), timeout=5000)
+    stale_since = session.positions.stale_since
+    assert stale_since is not None
+    said = state.text()
+    connect_sim(qtbot, window, tmp_path)  # idle: no positions are read there
+    assert not session.positions.complete
+    window.monitor.follower.follow()
+    assert state.text() == said  # the arm still stands at the old reading: stale since the link went
+    assert view.displayed_joints == shown
+    # The plots hold that reading up to the same moment, not on to now.
+    plot = window.monitor.plot
+    plot.refresh()
+    x, _ = plot.curve(PlotView.PULSES, 2).getData()
+    assert x[-1] == pytest.approx(stale_since, abs=1e-3)
+    newest, _pulses = session.history.latest()
+    assert x[-1] > newest + plot.wall_offset

@@ -1,4 +1,5 @@
-"""The pulse plot: samples in the curves, speeds, hide and show, pause, limit lines, cursor, CSV and PNG."""
+"""The pulse plot: samples in the curves, held to now, speeds, hide and show, pause, limit lines, cursor, its
+axis label, CSV and PNG."""
 
 from __future__ import annotations
 
@@ -92,7 +93,8 @@ def test_samples_appear_in_the_curves_on_the_plots_own_timer(qtbot, plot, histor
     np.testing.assert_allclose(x, history.times, atol=1e-6)
     np.testing.assert_array_equal(y, np.full(50, 100.0))
     np.testing.assert_array_equal(curve_data(plot, PlotView.PULSES, 3)[1], np.full(50, -300.0))
-    assert history.asked[-1] == 600.0  # the default window: 10 minutes
+    low, high = plot.visible_time_range()
+    assert high - low == pytest.approx(600.0)  # the default window: 10 minutes
 
 
 def test_the_timer_runs_only_while_the_plot_is_shown(plot):
@@ -207,7 +209,6 @@ def test_the_window_box_changes_the_window_and_the_time_axis(plot, history, cloc
     assert plot.window_box.currentText() == "10 min"
     ramp(history, clock, 1000.0, 20)
     plot.window_box.setCurrentIndex(0)
-    assert history.asked[-1] == 60.0
     low, high = plot.visible_time_range()
     pixel = 60.0 / plot.plot_widget(PlotView.PULSES).getPlotItem().getViewBox().width()
     assert high - low == pytest.approx(60.0)
@@ -347,11 +348,202 @@ def test_png_export_writes_the_plot(qtbot, plot, history, clock, tmp_path):
     image = QImage(str(target))
     assert not image.isNull()
     widget = plot.plot_widget(PlotView.PULSES)
-    assert (image.width(), image.height()) == (widget.width(), widget.height())
+    assert image.width() == widget.width() and image.height() > widget.height()  # the legend's line above
     assert rows_of(image, JOINT_COLOURS[2])  # J3's constant line is in it, as on the screen
 
 
-def test_an_export_that_cannot_be_written_says_why(qtbot, plot, tmp_path):
+def test_an_export_that_cannot_be_written_says_why(qtbot, plot, history, clock, tmp_path):
+    ramp(history, clock, 1000.0, 10)
+    plot.refresh()
     with qtbot.waitSignal(plot.export_failed, timeout=5000) as failed:
         plot.export_csv(tmp_path / "missing" / "pulses.csv")
     assert "Could not save" in failed.args[0]
+
+
+def test_an_arm_standing_longer_than_the_window_is_drawn_flat_across_it_to_now(plot, history, clock):
+    ramp(history, clock, 1000.0, 10, j2_rate=100.0)  # J2 ends at 5090 at 1000.9
+    clock.now = 1000.9 + 700.0  # standing still for longer than the 10-minute window: no sample in it
+    plot.refresh()
+    low, _ = plot.visible_time_range()
+    for joint, value in ((1, 100.0), (2, 5090.0), (3, -300.0)):
+        x, y = curve_data(plot, PlotView.PULSES, joint)
+        assert x[0] < low and x[-1] == pytest.approx(clock.now)  # from before the window's start to now
+        assert set(y) == {value}
+    y_low, y_high = plot.plot_widget(PlotView.PULSES).getPlotItem().getViewBox().viewRange()[1]
+    assert y_low < -300.0 and y_high > 5090.0  # in view
+    plot.set_view(PlotView.SPEED)
+    x, speed = curve_data(plot, PlotView.SPEED, 2)
+    assert x[-1] == pytest.approx(clock.now) and not speed.any()
+
+
+def test_the_sample_before_the_window_gives_the_value_at_its_start(plot, history, clock):
+    ramp(history, clock, 1000.0, 10, j2_rate=100.0)  # J2 at 5090 from 1000.9
+    history.add(1650.0, [100.0, 6000.0, -300.0, 0.0, 7.0, 8.0])  # one reading eleven minutes on (a teach)
+    clock.now = 1690.0
+    plot.refresh()
+    low, _ = plot.visible_time_range()
+    assert low > 1000.9  # the ramp is before the window
+    x, j2 = curve_data(plot, PlotView.PULSES, 2)
+    assert np.interp(low, x, j2) == pytest.approx(5090.0)
+    assert np.interp(1650.0 - 2 * STEP, x, j2) == pytest.approx(5090.0)  # held until just before the reading
+    assert (x[-1], j2[-1]) == (pytest.approx(1690.0), 6000.0)  # and that one held to now
+
+
+def test_the_values_are_held_only_until_the_position_turned_stale(plot, history, clock):
+    ramp(history, clock, 1000.0, 10)
+    clock.now = 1100.0
+    plot.set_held_until(lambda: 1030.0)  # e.g. the link was lost then
+    plot.refresh()
+    assert curve_data(plot, PlotView.PULSES, 1)[0][-1] == pytest.approx(1030.0)
+    plot.set_held_until(lambda: 900.0)  # stale before the newest sample: nothing held
+    plot.refresh()
+    assert curve_data(plot, PlotView.PULSES, 1)[0][-1] == pytest.approx(1000.9)
+    plot.set_held_until(None)
+    clock.now = 1101.0
+    plot.refresh()
+    assert curve_data(plot, PlotView.PULSES, 1)[0][-1] == pytest.approx(1101.0)
+
+
+def test_after_the_first_pull_the_plot_asks_the_history_for_about_its_window_only(plot, history, clock):
+    ramp(history, clock, 1000.0, 10)
+    history.add(2990.0, [200.0, 5000.0, -300.0, 0.0, 7.0, 8.0])
+    clock.now = 3000.0
+    plot.refresh()  # the first pull looks for the sample before the window in the whole history
+    history.asked.clear()
+    for _ in range(30):  # the one at 2990 scrolls out of the window: it holds at the start from then on
+        clock.now += 30.0
+        plot.refresh()
+    assert history.asked and max(history.asked) <= plot.window_seconds + 2.0
+    x, j1 = curve_data(plot, PlotView.PULSES, 1)
+    assert x[-1] == pytest.approx(clock.now) and set(j1) == {200.0}
+
+
+def test_csv_export_writes_the_samples_in_view_when_csv_was_clicked(qtbot, plot, history, clock, tmp_path):
+    plot.set_window_minutes(1)
+    ramp(history, clock, 1000.0, 50, j2_rate=10.0)
+    plot.refresh()
+    target = tmp_path / "pulses.csv"
+
+    def choose() -> Path:  # the dialog stays open two minutes: the plot follows on, the samples scroll out
+        clock.now += 120.0
+        plot.refresh()
+        assert not len(plot.visible_samples()[0])
+        return target
+
+    plot.choose_csv_file = choose
+    with qtbot.waitSignal(plot.exported, timeout=5000):
+        plot.csv_button.click()
+    rows = read_csv(target)
+    assert len(rows) - 1 == 50 and float(rows[-1][2]) == pytest.approx(5000.0 + 10.0 * 4.9)
+
+
+def test_csv_export_of_a_range_without_samples_says_so_and_writes_nothing(
+    qtbot, plot, history, clock, tmp_path
+):
+    ramp(history, clock, 1000.0, 10)
+    plot.refresh()
+    plot.set_following(False)
+    plot.plot_widget(PlotView.PULSES).setXRange(OFFSET + 900.0, OFFSET + 950.0, padding=0)
+    asked: list[bool] = []
+    plot.choose_csv_file = lambda: asked.append(True) or tmp_path / "pulses.csv"
+    with qtbot.waitSignal(plot.export_failed, timeout=5000) as failed:
+        plot.csv_button.click()
+    assert failed.args == ["No samples in the visible time range: nothing was exported."]
+    assert not asked and list(tmp_path.iterdir()) == []
+
+
+def colour_count(image: QImage, colour: str) -> int:
+    wanted = QColor(colour).rgb()
+    return sum(
+        image.pixelColor(x, y).rgb() == wanted for y in range(image.height()) for x in range(image.width())
+    )
+
+
+def test_the_png_names_the_shown_joints_in_their_colours_above_the_plot(
+    qtbot, plot, history, clock, tmp_path
+):
+    ramp(history, clock, 1000.0, 50, j2_rate=100.0)
+    plot.refresh()
+    plot.set_joint_visible(4, False)
+    target = tmp_path / "pulses.png"
+    plot.choose_png_file = lambda: target
+    with qtbot.waitSignal(plot.exported, timeout=5000):
+        plot.png_button.click()
+    image = QImage(str(target))
+    strip = image.copy(0, 0, image.width(), image.height() - plot.plot_widget(PlotView.PULSES).height())
+    assert strip.height() >= 12
+    for joint, colour in enumerate(JOINT_COLOURS, start=1):
+        assert (colour_count(strip, colour) >= 16) == (joint != 4), joint  # a stroke beside each name shown
+    assert colour_count(strip, plot.palette().color(plot.palette().ColorRole.Text).name()) > 20  # the names
+
+
+class FakeDialog:
+    """QFileDialog's one static method the exports use: records where the dialog would start, cancels."""
+
+    def __init__(self) -> None:
+        self.starts: list[str] = []
+
+    def getSaveFileName(self, _parent, _title, start, _filters) -> tuple[str, str]:
+        self.starts.append(start)
+        return "", ""
+
+
+def test_the_export_dialogs_start_in_the_folder_given(plot, tmp_path, monkeypatch):
+    from app.widgets import pulse_export
+
+    dialog = FakeDialog()
+    monkeypatch.setattr(pulse_export, "QFileDialog", dialog)
+    plot.export.folder = tmp_path
+    assert plot.choose_csv_file() is None and plot.choose_png_file() is None
+    assert dialog.starts == [str(tmp_path / "joint-pulses.csv"), str(tmp_path / "joint-pulses.png")]
+
+
+def zoomed_on_a_ramp(plot: PulsePlot, history: FakeHistory, clock: Clock, seconds: float) -> None:
+    """40 samples from 1000 s (J2 rising 250 pulses/s), the time axis at 1000 … 1000 + `seconds`."""
+    ramp(history, clock, 1000.0, 40, j2_rate=250.0)
+    plot.refresh()
+    plot.set_following(False)
+    plot.plot_widget(PlotView.PULSES).setXRange(OFFSET + 1000.0, OFFSET + 1000.0 + seconds, padding=0)
+
+
+def test_the_cursor_readout_goes_when_the_mouse_leaves_the_plot(qtbot, plot, history, clock):
+    zoomed_on_a_ramp(plot, history, clock, 4.0)
+    widget = plot.plot_widget(PlotView.PULSES)
+    centre = widget.viewport().rect().center()
+    for point in (centre + QPoint(0, 10), centre):  # a move, wherever an earlier test left the pointer
+        QTest.mouseMove(widget.viewport(), point)
+    qtbot.waitUntil(lambda: "J2 " in plot.cursor_text(), timeout=2000)  # between two polls: the nearest
+    QTest.mouseMove(plot.pause_button, plot.pause_button.rect().center())
+    qtbot.waitUntil(lambda: "Move the mouse" in plot.cursor_text(), timeout=2000)
+    assert plot.cursor_text() == "Move the mouse over the plot to read the values."
+    assert not plot._cursor_lines[PlotView.PULSES].isVisible()
+
+
+def test_the_cursor_quotes_only_a_sample_within_a_few_pixels_and_the_joints_shown(plot, history, clock):
+    zoomed_on_a_ramp(plot, history, clock, 10.0)  # about 80 px a second
+    history.add(1009.0, [100.0, 9000.0, -300.0, 0.0, 7.0, 8.0])  # the next motion, five seconds later
+    plot.refresh()
+    plot.show_cursor_at(OFFSET + 1006.0)  # in between: the arm stood, no poll came
+    far = datetime.fromtimestamp(OFFSET + 1006.0).astimezone().strftime("%H:%M:%S.%f")[:-3]
+    assert plot.cursor_text() == f"{far}  no reading here"
+    plot.show_cursor_at(OFFSET + 1009.5)  # past the newest sample by some 40 px
+    assert plot.cursor_text().endswith("  no reading here")
+    plot.show_cursor_at(OFFSET + 1002.0)
+    moment = datetime.fromtimestamp(OFFSET + 1002.0).astimezone().strftime("%H:%M:%S.%f")[:-3]
+    plot.set_joint_visible(3, False)
+    assert plot.cursor_text() == f"{moment}  J1 100  J2 5500  J4 0  J5 7  J6 8 pulses"
+    for joint in (1, 2, 4, 5, 6):
+        plot.set_joint_visible(joint, False)
+    assert plot.cursor_text() == f"{moment}  no joint shown"
+
+
+@pytest.mark.parametrize("label", ["pulses", "脉冲", "脉冲/秒"])
+def test_the_value_axis_label_lies_wholly_inside_the_plot(qtbot, plot, label):
+    for view in PlotView:
+        plot.set_view(view)
+        axis = plot.plot_widget(view).getPlotItem().getAxis("left")
+        axis.setLabel(label)
+        qtbot.wait(1)  # laid out on the next turn of the event loop
+        text = axis.label
+        rect = text.mapRectToScene(text.boundingRect())  # its glyphs and their margin, rotated
+        assert rect.left() >= 0.0, (view, rect)
