@@ -1033,6 +1033,10 @@
         <translation>直角坐标</translation>
     </message>
     <message>
+        <source>Keyboard jogging</source>
+        <translation>键盘点动</translation>
+    </message>
+    <message>
         <source>Keyboard jogging (the keys shown on the buttons, while the pad has focus)</source>
         <translation>键盘点动（使用按钮上所示的按键，点动面板获得焦点时有效）</translation>
     </message>
@@ -1419,6 +1423,10 @@ Controller firmware: {firmware}</source>
         <source>The software renderer is used from the next start</source>
         <translation>下次启动时将使用软件渲染</translation>
     </message>
+    <message>
+        <source>Plot exported to {file}</source>
+        <translation>曲线已导出到 {file}</translation>
+    </message>
 </context>
 <context>
     <name>MotionConfirmation</name>
@@ -1774,6 +1782,44 @@ Controller firmware: {firmware}</source>
     </message>
 </context>
 <context>
+    <name>PathPreview</name>
+    <message>
+        <source>Path preview: {count} moves, then the program repeats itself</source>
+        <translation>路径预览：{count} 段运动，之后程序重复执行</translation>
+    </message>
+    <message>
+        <source>Path preview: the first {count} moves</source>
+        <translation>路径预览：前 {count} 段运动</translation>
+    </message>
+</context>
+<context>
+    <name>PlotExport</name>
+    <message>
+        <source>Export the visible samples</source>
+        <translation>导出可见的数据</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 文件 (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export the plot as an image</source>
+        <translation>将曲线导出为图片</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG 图片 (*.png)</translation>
+    </message>
+    <message>
+        <source>An export is still being written.</source>
+        <translation>上一次导出仍在写入。</translation>
+    </message>
+    <message>
+        <source>Could not save {file}: {reason}</source>
+        <translation>无法保存 {file}：{reason}</translation>
+    </message>
+</context>
+<context>
     <name>PositionPanel</name>
     <message>
         <source>Joints</source>
@@ -1961,6 +2007,14 @@ Controller firmware: {firmware}</source>
         <translation>将鼠标移到曲线上读取数值。</translation>
     </message>
     <message>
+        <source>{time}  no reading here</source>
+        <translation>{time}  此处没有读数</translation>
+    </message>
+    <message>
+        <source>{time}  no joint shown</source>
+        <translation>{time}  没有显示任何关节</translation>
+    </message>
+    <message>
         <source>{time}  {values} pulses/s</source>
         <translation>{time}  {values} 脉冲/秒</translation>
     </message>
@@ -1969,28 +2023,8 @@ Controller firmware: {firmware}</source>
         <translation>{time}  {values} 脉冲</translation>
     </message>
     <message>
-        <source>Export the visible samples</source>
-        <translation>导出可见的数据</translation>
-    </message>
-    <message>
-        <source>CSV files (*.csv)</source>
-        <translation>CSV 文件 (*.csv)</translation>
-    </message>
-    <message>
-        <source>Export the plot as an image</source>
-        <translation>将曲线导出为图片</translation>
-    </message>
-    <message>
-        <source>PNG images (*.png)</source>
-        <translation>PNG 图片 (*.png)</translation>
-    </message>
-    <message>
-        <source>An export is still being written.</source>
-        <translation>上一次导出仍在写入。</translation>
-    </message>
-    <message>
-        <source>Could not save: {reason}</source>
-        <translation>无法保存：{reason}</translation>
+        <source>No samples in the visible time range: nothing was exported.</source>
+        <translation>可见时间范围内没有采样：未导出任何内容。</translation>
     </message>
 </context>
 <context>
