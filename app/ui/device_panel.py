@@ -28,7 +28,7 @@ from app.ui.mode_rules import (
     mode_switch,
     pause_or_continue,
 )
-from app.ui.motion_confirmation import Answer, ConnectionMemory, ask, motion_question
+from app.ui.motion_confirmation import MOVING_MODES, Answer, ConnectionMemory, ask, motion_question
 from app.widgets.mode_buttons import ModeButtons, mode_name
 
 
@@ -196,6 +196,8 @@ class DevicePanel(QWidget):
     def motion_confirmed(self, mode: Mode) -> bool:
         """Whether the technician wants `mode`'s motion (asked unless answered "don't ask again" on this
         connection; always while not homed). Also for the console's raw mode bytes."""
+        if mode not in MOVING_MODES:
+            return True  # idle, debug and file mode move nothing by themselves (not homed or not)
         not_homed = self._session.position_trust is PositionTrust.NOT_HOMED and mode is not Mode.HOMING
         if not self._unasked.needs_asking(mode) and not not_homed:  # not homed: asked every time
             return True

@@ -9,6 +9,7 @@ from app.device.events import JobKind
 from app.device.link import Direction, Origin
 from app.device.messages import Mode
 from app.device.ports import PortInfo
+from app.device.position_trust import PositionTrust
 from app.robot.params.model import RobotParameters
 from app.ui.main_window import MainWindow
 
@@ -93,3 +94,13 @@ def test_the_tooltip_says_how_the_stop_works_with_this_parameter_file(qtbot, win
     robot = window.context.robot
     robot.set_parameters(RobotParameters.from_values({"_flagSoftRst": "0"}, base=robot.parameters))
     assert "soft reset (0x18) is off in the parameter file" in window.device_panel.estop.toolTip()
+
+
+def test_debug_mode_is_taken_at_once_after_a_stop_left_positions_not_homed(qtbot, window, tmp_path) -> None:
+    _connect(qtbot, window, tmp_path)
+    session = window.context.session
+    window.estop_action.trigger()  # the vendor's file enables 0x18: positions not homed
+    qtbot.waitUntil(lambda: session.position_trust is PositionTrust.NOT_HOMED, timeout=10_000)
+    qtbot.waitUntil(lambda: window.mode_buttons.button(Mode.DEBUG).isEnabled(), timeout=10_000)
+    window.mode_buttons.button(Mode.DEBUG).click()  # debug moves nothing by itself: no question, no error
+    qtbot.waitUntil(lambda: session.mode is Mode.DEBUG, timeout=10_000)
